@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -33,6 +34,19 @@ std::string list_keys(const std::vector<std::string>& keys, std::size_t limit) {
   return out;
 }
 
+/// Sets e.written_unit and e.written_scale from e.value_text ("387.4 km/h": "km/h",
+/// 1/3.6), so results are shown in the unit the file uses.
+void written_unit(Expectation& e) {
+  const char* begin = e.value_text.c_str();
+  char* end = nullptr;
+  std::strtod(begin, &end);
+  std::string unit(end);
+  unit.erase(0, unit.find_first_not_of(' '));
+  if (unit.empty()) return;
+  e.written_unit = unit;
+  e.written_scale = input::parse_any_quantity("1 " + unit).value;
+}
+
 }  // namespace
 
 std::vector<ExpectationEntry> read_expectations(input::Reader& root) {
@@ -47,6 +61,7 @@ std::vector<ExpectationEntry> read_expectations(input::Reader& root) {
       value = input::parse_any_quantity(e.value_text);
       e.value = value->value;
       e.unit = value->unit;
+      written_unit(e);
     } catch (const input::UnitError& error) {
       if (!e.value_text.empty()) item.error("value", error.what());
     }
@@ -123,12 +138,12 @@ std::string format_expectation_table(const std::vector<std::pair<std::string, Ex
   std::string out = row(first_title, "key", "expected", "tolerance", "got", "margin", "result");
   for (const auto& [name, o] : rows) {
     const Expectation& e = o.expectation;
-    const std::string unit = e.unit.empty() ? "" : " " + e.unit;
-    const std::string got = o.got ? fmt::format("{:.7g}{}", *o.got, unit) : "no value";
+    const std::string unit = e.written_unit.empty() ? "" : " " + e.written_unit;
+    const std::string got = o.got ? fmt::format("{:.7g}{}", *o.got / e.written_scale, unit) : "no value";
     std::string margin = "-";
     if (o.got)
       margin = e.relative && e.value != 0.0 ? fmt::format("{:+.3g} %", 100.0 * o.margin / std::abs(e.value))
-                                            : fmt::format("{:+.3g}{}", o.margin, unit);
+                                            : fmt::format("{:+.3g}{}", o.margin / e.written_scale, unit);
     out += row(name, e.key, e.value_text, e.tolerance_text, got, margin, o.passed ? "pass" : "FAIL");
   }
   return out;

@@ -30,6 +30,8 @@ struct Expectation {
   std::string unit;            ///< SI unit of `value` from its written unit; empty: dimensionless
   std::string value_text;      ///< as written, e.g. "296.1 km/h"
   std::string tolerance_text;  ///< as written, e.g. "0.05 %"
+  std::string written_unit;    ///< the unit of value_text, e.g. "km/h"; empty: a bare number
+  double written_scale = 1.0;  ///< [SI unit per written unit]: the table prints got in the written unit
 };
 
 /// One `expect:` entry as read, with its reader for errors found later (its key).

@@ -11,6 +11,7 @@
 #include "scenarios/cli/exit_codes.hpp"
 #include "scenarios/cli/run_kinds.hpp"
 #include "scenarios/cli/run_support.hpp"
+#include "scenarios/cli/setup_commands.hpp"
 #include "scenarios/kinds/eigen/eigen_report.hpp"
 #include "scenarios/scenario_file.hpp"
 #include "scenarios/summary_keys.hpp"
@@ -50,8 +51,7 @@ std::optional<LoadedScenario> load(const std::string& file, const std::vector<st
 int run_command(const RunOptions& options) {
   const auto loaded = load(options.scenario, options.sets);
   if (!loaded) return kBadInput;
-  const fs::path output =
-      options.output.empty() ? fs::path(fs::path(options.scenario).stem().string() + ".h5") : fs::path(options.output);
+  const fs::path output = result_file_path(options.output, options.scenario);
   std::optional<fs::path> fit_output;
   if (options.fit_output) fit_output = fs::path(*options.fit_output);
   if (const auto* rig = std::get_if<rig::RigScenario>(&loaded->scenario))

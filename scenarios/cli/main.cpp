@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "Run a scenario, print its summary and write an HDF5 result file");
   run_cmd->add_option("scenario", run.scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
-  run_cmd->add_option("-o,--output", run.output, "HDF5 result file (default: <scenario name>.h5 here)");
+  run_cmd->add_option("-o,--output", run.output, "HDF5 result file, or a folder for <scenario name>.h5 (default: here)");
   run_cmd->add_option("--set", run.sets, "Override a value after the file: key.path=value (repeatable)");
   run_cmd->add_flag("--json", run.json, "Print the summary as one JSON object on stdout");
   run_cmd->add_option("-j,--jobs", run.jobs, "sweep: cases run at once, as child processes (default 1)")
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   fit_cmd->add_option("scenario", fit.scenario, "damper_characterization scenario YAML file")
       ->required()
       ->check(CLI::ExistingFile);
-  fit_cmd->add_option("-o,--output", fit.output, "HDF5 result file (default: <scenario name>.h5 here)");
+  fit_cmd->add_option("-o,--output", fit.output, "HDF5 result file, or a folder for <scenario name>.h5 (default: here)");
   fit_cmd->add_option("--fit-output", fit.fit_output,
                       "Fitted damper file (.yaml, one damper) or folder (default: beside the result file)");
   fit_cmd->add_option("--set", fit.sets, "Override a value after the file: key.path=value (repeatable)");
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   auto* contact_cmd = app.add_subcommand(
       "contact", "Wheel-rail contact tables and equivalent conicity (EN 15302) of a wheel/rail/gauge setup");
   contact_cmd->add_option("setup", contact.file, "Contact setup YAML file")->required()->check(CLI::ExistingFile);
-  contact_cmd->add_option("-o,--output", contact.output, "HDF5 result file (default: <setup name>.h5 here)");
+  contact_cmd->add_option("-o,--output", contact.output, "HDF5 result file, or a folder for <setup name>.h5 (default: here)");
   contact_cmd->add_option("--set", contact.sets, "Override a value after the file: key.path=value (repeatable)");
   contact_cmd->add_flag("--json", contact.json, "Print the summary as one JSON object on stdout");
 
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   auto* track_cmd = app.add_subcommand(
       "track", "Track layout and irregularities (from a PSD with a seed, or a CSV file), with their PSD vs the target");
   track_cmd->add_option("setup", track.file, "Track setup YAML file")->required()->check(CLI::ExistingFile);
-  track_cmd->add_option("-o,--output", track.output, "HDF5 result file (default: <setup name>.h5 here)");
+  track_cmd->add_option("-o,--output", track.output, "HDF5 result file, or a folder for <setup name>.h5 (default: here)");
   track_cmd->add_option("--set", track.sets, "Override a value after the file: key.path=value (repeatable)");
   track_cmd->add_flag("--json", track.json, "Print the summary as one JSON object on stdout");
 

@@ -52,7 +52,12 @@ auto load_setup(const SetupOptions& options, Loader loader)
   }
 }
 
-/// The result file: `options.output`, or <file stem>.h5 in the current directory.
+/// The result file of `-o output` for the input `file`: <file stem>.h5 in the current
+/// directory when `output` is empty, inside `output` when it is an existing directory
+/// or ends in '/', else `output` itself.
+std::filesystem::path result_file_path(const std::string& output, const std::string& file);
+
+/// result_file_path(options.output, options.file).
 std::filesystem::path output_path(const SetupOptions& options);
 
 /// raildyn_version, scenario, kind, status, output (and failure) for the JSON summary.

@@ -1,6 +1,6 @@
 # Regression: the linear critical speed of the Manchester Benchmark Vehicle 1 on S1002/60E1
 # (../hunting/manchester_v1_linear_critical_speed.yaml, repeated here) and the hunting
-# frequency there. The summary's keys carry their unit (_kmh, _hz): bare numbers.
+# frequency there (the summary is in SI units; the values below say km/h and Hz).
 # Expected values: `raildyn run scenarios/hunting/manchester_v1_linear_critical_speed.yaml --json`
 # gives 296.40625 km/h and 6.00661 Hz (the README still
 # says 296.1 km/h; this build gives the value above). Tolerances: the bisection stops at a bracket narrower than
@@ -17,5 +17,5 @@ critical_speed:
   scan_step: 20 km/h
   tolerance: 0.5 km/h
 expect:
-  - {key: manchester_v1.linear_critical_speed_kmh, value: 296.4063, tolerance: 0.5}
-  - {key: manchester_v1.hunting_frequency_hz, value: 6.006607, tolerance: 0.02}
+  - {key: manchester_v1.linear_critical_speed, value: 296.4063 km/h, tolerance: 0.5 km/h}
+  - {key: manchester_v1.hunting_frequency, value: 6.006607 Hz, tolerance: 0.02 Hz}

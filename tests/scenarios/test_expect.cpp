@@ -84,10 +84,10 @@ TEST(Expect, AKindWithoutASummaryCannotCarryExpectations) {
 }
 
 TEST(Expect, CheckGivesTheMarginLeft) {
-  Expectation relative{"a", 101.0, 0.01, true, "N", "101 N", "1 %"};  // allowed ±1.01 N
-  Expectation absolute{"a", 103.0, 2.0, false, "N", "103 N", "2 N"};  // 100 is 3 N off
-  Expectation null{"b", 1.0, 1.0, false, "", "1", "1"};
-  Expectation missing{"c", 1.0, 1.0, false, "", "1", "1"};
+  Expectation relative{"a", 101.0, 0.01, true, "N", "101 N", "1 %", "N", 1.0};  // allowed ±1.01 N
+  Expectation absolute{"a", 103.0, 2.0, false, "N", "103 N", "2 N", "N", 1.0};  // 100 is 3 N off
+  Expectation null{"b", 1.0, 1.0, false, "", "1", "1", "", 1.0};
+  Expectation missing{"c", 1.0, 1.0, false, "", "1", "1", "", 1.0};
   const auto outcomes =
       check_expectations({relative, absolute, null, missing}, nlohmann::json{{"a", 100.0}, {"b", nullptr}});
   ASSERT_EQ(outcomes.size(), 4u);
@@ -98,6 +98,22 @@ TEST(Expect, CheckGivesTheMarginLeft) {
   EXPECT_FALSE(outcomes[2].passed);  // null (NaN or not run) is no value
   EXPECT_FALSE(outcomes[2].got.has_value());
   EXPECT_FALSE(outcomes[3].passed);
+}
+
+TEST(Expect, TheTableShowsWhatTheRunGotInTheUnitTheValueWasWrittenIn) {
+  const auto dir = temp_dir("expect_unit");
+  const auto file = write_small_rig(dir / "s.yaml", "expect:\n"
+                                                    "  - {key: " + kPeak + ", value: 1.2 kN, tolerance: 0.1 kN}\n");
+  const auto loaded = load_scenario(file, {});
+  ASSERT_EQ(loaded.expectations.size(), 1u);
+  EXPECT_EQ(loaded.expectations[0].written_unit, "kN");
+  EXPECT_DOUBLE_EQ(loaded.expectations[0].written_scale, 1000.0);
+  // The summary holds SI (1250 N): the table says 1.25 kN, margin 0.1 - 0.05 = +0.05 kN.
+  const auto outcomes = check_expectations(loaded.expectations, nlohmann::json{{kPeak, 1250.0}});
+  const std::string table = format_expectation_table({{"", outcomes[0]}}, "");
+  EXPECT_NE(table.find("1.25 kN"), std::string::npos) << table;
+  EXPECT_NE(table.find("+0.05 kN"), std::string::npos) << table;
+  EXPECT_NE(table.find("pass"), std::string::npos) << table;
 }
 
 TEST(Expect, RunPrintsTheOutcomeAndKeepsItsExitCode) {

@@ -74,7 +74,7 @@ TEST_F(HuntingCli, StabilityRunsAndItsSummaryHasExactlyTheKeys) {
   const LoadedScenario loaded = load_scenario(file, {});
   const auto expected = sorted(stability::summary_keys(std::get<stability::StabilityScenario>(loaded.scenario)));
   EXPECT_EQ(json_keys(j.at("summary")), expected);
-  EXPECT_TRUE(j["summary"]["bifurcation.400kmh.large_amplitude_mm"].is_number());
+  EXPECT_TRUE(j["summary"]["bifurcation.400kmh.large_amplitude"].is_number());
   const hid_t h5 = H5Fopen((dir_ / "st.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(h5, 0);
   EXPECT_EQ(test::string_attribute(h5, "status"), "complete");
@@ -102,7 +102,7 @@ TEST_F(HuntingCli, ComparisonRunsAndItsSummaryHasExactlyTheKeys) {
   const auto expected =
       sorted(hunting_comparison::summary_keys(std::get<hunting_comparison::HuntingComparisonScenario>(loaded.scenario)));
   EXPECT_EQ(json_keys(j.at("summary")), expected);
-  EXPECT_TRUE(j["summary"]["maxwell_fitted.yaw_damper_force_peak_kn"].is_number());
+  EXPECT_TRUE(j["summary"]["maxwell_fitted.yaw_damper_force_peak"].is_number());
   const hid_t h5 = H5Fopen((dir_ / "cmp.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(h5, 0);
   EXPECT_EQ(test::string_attribute(h5, "scenario_kind"), "comparison");

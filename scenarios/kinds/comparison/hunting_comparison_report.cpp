@@ -56,7 +56,7 @@ std::string format_hunting_comparison(const HuntingComparisonScenario& sc, const
     const auto [sy, acc] = min_margins(v);
     out += fmt::format("{:<20} {} {} {} {} {} {} {} {} {} {}\n", v.name,
                        cell(d && d->speed ? *d->speed * 3.6 : kNaN, 9, 1),
-                       cell(v.linear && v.linear->critical_speed ? *v.linear->critical_speed * 3.6 : kNaN, 9, 1),
+                       cell(v.linear && v.linear->critical_speed ? *v.linear->critical_speed : kNaN, 9, 1),
                        cell(d && d->speed ? d->hunting_frequency : kNaN, 8, 2),
                        cell(v.linear && v.linear->hunting_frequency > 0 ? v.linear->hunting_frequency : kNaN, 8, 2),
                        cell(p ? p->max_amplitude * 1e3 : kNaN, 9, 3), cell(p ? p->damper_force_peak * 1e-3 : kNaN, 8, 2),
@@ -89,12 +89,12 @@ std::vector<std::string> summary_keys(const HuntingComparisonScenario& sc) {
     const std::string p = v.name + ".";
     for (std::string& k : stability::study_summary_keys(sc.study, v.vehicle, p)) keys.push_back(std::move(k));
     if (sc.linear) {
-      keys.push_back(p + "linear_critical_speed_kmh");
-      keys.push_back(p + "linear_hunting_frequency_hz");
+      keys.push_back(p + "linear_critical_speed");
+      keys.push_back(p + "linear_hunting_frequency");
     }
     if (sc.history_speed)
-      for (const char* k : {"limit_cycle_amplitude_mm", "yaw_damper_force_peak_kn", "yaw_damper_force_rms_kn",
-                            "yaw_damper_stroke_peak_mm"})
+      for (const char* k : {"limit_cycle_amplitude", "yaw_damper_force_peak", "yaw_damper_force_rms",
+                            "yaw_damper_stroke_peak"})
         keys.push_back(p + k);
   }
   return keys;
@@ -117,15 +117,15 @@ nlohmann::json hunting_comparison_json(const HuntingComparisonScenario& sc, cons
                       {"note", v.linear->note}};
       if (v.linear->critical_speed) {
         jv["linear"]["critical_speed"] = *v.linear->critical_speed;
-        summary[p + "linear_critical_speed_kmh"] = *v.linear->critical_speed * 3.6;
-        summary[p + "linear_hunting_frequency_hz"] = v.linear->hunting_frequency;
+        summary[p + "linear_critical_speed"] = *v.linear->critical_speed;
+        summary[p + "linear_hunting_frequency"] = v.linear->hunting_frequency;
       }
     }
     if (const stability::BifurcationPoint* h = history_point(sc, v)) {
-      summary[p + "limit_cycle_amplitude_mm"] = h->max_amplitude * 1e3;
-      summary[p + "yaw_damper_force_peak_kn"] = h->damper_force_peak * 1e-3;
-      summary[p + "yaw_damper_force_rms_kn"] = h->damper_force_rms * 1e-3;
-      summary[p + "yaw_damper_stroke_peak_mm"] = h->damper_stroke_peak * 1e3;
+      summary[p + "limit_cycle_amplitude"] = h->max_amplitude;
+      summary[p + "yaw_damper_force_peak"] = h->damper_force_peak;
+      summary[p + "yaw_damper_force_rms"] = h->damper_force_rms;
+      summary[p + "yaw_damper_stroke_peak"] = h->damper_stroke_peak;
     }
     if (v.study.failure) jv["failure"] = {{"run", v.study.failure->run}, {"reason", v.study.failure->reason}};
     j["variants"].push_back(jv);

@@ -18,9 +18,9 @@ std::string format_hunting_comparison(const HuntingComparisonScenario& scenario,
 nlohmann::json hunting_comparison_json(const HuntingComparisonScenario& scenario, const HuntingComparisonResult& result);
 
 /// Per variant `<v>.` + the stability study's keys (stability_report.hpp); with
-/// `linear:` `<v>.linear_critical_speed_kmh`, `<v>.linear_hunting_frequency_hz`;
-/// with `history_speed:` `<v>.limit_cycle_amplitude_mm`, `<v>.yaw_damper_force_peak_kn`,
-/// `<v>.yaw_damper_force_rms_kn`, `<v>.yaw_damper_stroke_peak_mm` (the large-disturbance run there).
+/// `linear:` `<v>.linear_critical_speed` [m/s], `<v>.linear_hunting_frequency` [Hz];
+/// with `history_speed:` `<v>.limit_cycle_amplitude` [m], `<v>.yaw_damper_force_peak`,
+/// `<v>.yaw_damper_force_rms` [N], `<v>.yaw_damper_stroke_peak` [m] (the large-disturbance run there).
 std::vector<std::string> summary_keys(const HuntingComparisonScenario& scenario);
 
 }  // namespace raildyn::hunting_comparison

@@ -6,8 +6,8 @@ std::vector<std::string> summary_keys(const EigenScenario& scenario) {
   std::vector<std::string> keys;
   if (!scenario.critical_speed) return keys;
   for (const NamedVehicle& v : scenario.vehicles) {
-    keys.push_back(v.name + ".linear_critical_speed_kmh");
-    keys.push_back(v.name + ".hunting_frequency_hz");
+    keys.push_back(v.name + ".linear_critical_speed");
+    keys.push_back(v.name + ".hunting_frequency");
   }
   return keys;
 }
@@ -17,9 +17,9 @@ nlohmann::json summary_json(const EigenScenario& scenario, const EigenResult& re
   for (const std::string& k : summary_keys(scenario)) s[k] = nullptr;
   for (const VehicleResult& v : result.vehicles) {
     if (!v.critical || !v.critical->speed) continue;
-    s[v.name + ".linear_critical_speed_kmh"] = *v.critical->speed * 3.6;
+    s[v.name + ".linear_critical_speed"] = *v.critical->speed;
     const ModalAnalysis& m = v.critical->at_unstable->modal;
-    s[v.name + ".hunting_frequency_hz"] = m.modes.at(m.least_stable).frequency;
+    s[v.name + ".hunting_frequency"] = m.modes.at(m.least_stable).frequency;
   }
   return s;
 }

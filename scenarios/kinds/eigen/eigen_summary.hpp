@@ -1,6 +1,6 @@
 #pragma once
 // The flat "summary" of an `eigen` JSON report, for the regression suite: per
-// vehicle `<vehicle>.linear_critical_speed_kmh` and `<vehicle>.hunting_frequency_hz`
+// vehicle `<vehicle>.linear_critical_speed` [m/s] and `<vehicle>.hunting_frequency` [Hz]
 // (the least stable mode at the bracket's unstable bound), when the scenario
 // asks for the critical speed; null when none is found in the scan.
 

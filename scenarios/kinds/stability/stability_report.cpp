@@ -35,7 +35,7 @@ std::string format_study(const StudySettings& settings, const StudyResult& resul
                        result.ramp->run.time.empty() ? 0.0 : result.ramp->run.time.back(), result.ramp->wall_time);
     if (d.speed)
       out += fmt::format("{}  nonlinear critical speed {:.1f} km/h (t = {:.2f} s), hunting {:.2f} Hz\n", indent,
-                         *d.speed * 3.6, *d.time, d.hunting_frequency);
+                         *d.speed, *d.time, d.hunting_frequency);
     else
       out += fmt::format("{}  no critical speed: {}\n", indent, d.note);
     if (result.ramp->en14363)
@@ -99,14 +99,14 @@ std::vector<std::string> study_summary_keys(const StudySettings& settings, const
                                             const std::string& prefix) {
   std::vector<std::string> keys;
   if (settings.ramp) {
-    keys.push_back(prefix + "nonlinear_critical_speed_kmh");
-    keys.push_back(prefix + "hunting_frequency_hz");
+    keys.push_back(prefix + "nonlinear_critical_speed");
+    keys.push_back(prefix + "hunting_frequency");
     for (std::string& k : time_domain::run_stability_summary_keys(vehicle, prefix + "en14363.")) keys.push_back(k);
   }
   if (settings.bifurcation)
     for (const double v : settings.bifurcation->speeds) {
-      keys.push_back(prefix + "bifurcation." + speed_label(v) + ".large_amplitude_mm");
-      keys.push_back(prefix + "bifurcation." + speed_label(v) + ".small_amplitude_mm");
+      keys.push_back(prefix + "bifurcation." + speed_label(v) + ".large_amplitude");
+      keys.push_back(prefix + "bifurcation." + speed_label(v) + ".small_amplitude");
     }
   return keys;
 }
@@ -117,16 +117,16 @@ void add_study_summary(nlohmann::json& summary, const StudySettings& settings, c
   if (settings.ramp && result.ramp) {
     const RampDetection& d = result.ramp->detection;
     if (d.speed) {
-      summary[prefix + "nonlinear_critical_speed_kmh"] = *d.speed * 3.6;
-      summary[prefix + "hunting_frequency_hz"] = d.hunting_frequency;
+      summary[prefix + "nonlinear_critical_speed"] = *d.speed;
+      summary[prefix + "hunting_frequency"] = d.hunting_frequency;
     }
     time_domain::add_run_stability_summary(summary, vehicle, prefix + "en14363.", result.ramp->en14363);
   }
   if (settings.bifurcation && result.bifurcation) {
     for (const BifurcationPoint& p : result.bifurcation->large)
-      summary[prefix + "bifurcation." + speed_label(p.speed) + ".large_amplitude_mm"] = p.max_amplitude * 1e3;
+      summary[prefix + "bifurcation." + speed_label(p.speed) + ".large_amplitude"] = p.max_amplitude;
     for (const BifurcationPoint& p : result.bifurcation->small)
-      summary[prefix + "bifurcation." + speed_label(p.speed) + ".small_amplitude_mm"] = p.max_amplitude * 1e3;
+      summary[prefix + "bifurcation." + speed_label(p.speed) + ".small_amplitude"] = p.max_amplitude;
   }
 }
 

@@ -20,9 +20,9 @@ std::string format_study(const StudySettings& settings, const StudyResult& resul
 /// {ramp: {...}, bifurcation: {...}} in SI units.
 nlohmann::json study_json(const StudySettings& settings, const StudyResult& result);
 
-/// `<prefix>nonlinear_critical_speed_kmh`, `<prefix>hunting_frequency_hz` and the
+/// `<prefix>nonlinear_critical_speed` [m/s], `<prefix>hunting_frequency` [Hz] and the
 /// EN 14363 keys of the ramp run under `<prefix>en14363.` (with `ramp:`);
-/// `<prefix>bifurcation.<V>kmh.large_amplitude_mm` and `.small_amplitude_mm`
+/// `<prefix>bifurcation.<V>kmh.large_amplitude` and `.small_amplitude` [m]
 /// (the largest over the wheelsets) per speed (with `bifurcation:`).
 std::vector<std::string> study_summary_keys(const StudySettings& settings, const vehicle::VehicleParams& vehicle,
                                             const std::string& prefix);

@@ -36,8 +36,8 @@ std::string format_run_stability(const RunStability& r, const std::string& inden
                                 indent, r.static_axle_load * 1e-3, r.evaluated_from);
   for (const WheelsetStability& w : r.wheelsets) {
     out += fmt::format("{}  {:<6} sum Y {:7.2f} / {:5.2f} kN ({:.2f} Hz) {} {:+7.2f} kN", indent, w.wheelset,
-                       w.sum_y.max_rms * 1e-3, w.sum_y.limit * 1e-3, w.sum_y.f0, w.sum_y.pass ? "pass" : "FAIL",
-                       w.sum_y.margin * 1e-3);
+                       w.sum_y.max_rms, w.sum_y.limit * 1e-3, w.sum_y.f0, w.sum_y.pass ? "pass" : "FAIL",
+                       w.sum_y.margin);
     if (w.acceleration)
       out += fmt::format(";  {} y'' {:6.3f} / {:4.2f} m/s^2 {} {:+6.3f}", w.frame, w.acceleration->max_rms,
                          w.acceleration->limit, w.acceleration->pass ? "pass" : "FAIL", w.acceleration->margin);
@@ -76,11 +76,11 @@ void write_run_stability(io::ResultFile& file, const std::string& group, const R
 std::vector<std::string> run_stability_summary_keys(const vehicle::VehicleParams& params, const std::string& prefix) {
   std::vector<std::string> keys;
   for (const std::string& w : wheelset_names(params)) {
-    keys.push_back(prefix + w + ".sum_y_rms_max_kn");
-    keys.push_back(prefix + w + ".sum_y_margin_kn");
+    keys.push_back(prefix + w + ".sum_y_rms_max");
+    keys.push_back(prefix + w + ".sum_y_margin");
     if (!bogie_frame_of(params, w).empty()) {
-      keys.push_back(prefix + w + ".bogie_acceleration_rms_max_m_s2");
-      keys.push_back(prefix + w + ".bogie_acceleration_margin_m_s2");
+      keys.push_back(prefix + w + ".bogie_acceleration_rms_max");
+      keys.push_back(prefix + w + ".bogie_acceleration_margin");
     }
   }
   return keys;
@@ -92,11 +92,11 @@ void add_run_stability_summary(nlohmann::json& summary, const vehicle::VehiclePa
   if (!r) return;
   for (const WheelsetStability& w : r->wheelsets) {
     const std::string p = prefix + w.wheelset + ".";
-    summary[p + "sum_y_rms_max_kn"] = w.sum_y.max_rms * 1e-3;
-    summary[p + "sum_y_margin_kn"] = w.sum_y.margin * 1e-3;
+    summary[p + "sum_y_rms_max"] = w.sum_y.max_rms;
+    summary[p + "sum_y_margin"] = w.sum_y.margin;
     if (w.acceleration) {
-      summary[p + "bogie_acceleration_rms_max_m_s2"] = w.acceleration->max_rms;
-      summary[p + "bogie_acceleration_margin_m_s2"] = w.acceleration->margin;
+      summary[p + "bogie_acceleration_rms_max"] = w.acceleration->max_rms;
+      summary[p + "bogie_acceleration_margin"] = w.acceleration->margin;
     }
   }
 }

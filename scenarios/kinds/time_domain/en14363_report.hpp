@@ -27,9 +27,9 @@ nlohmann::json run_stability_json(const RunStability& r);
 /// window_rms [N or m/s²] and attributes f0, max_rms, max_at, limit, margin, pass.
 void write_run_stability(io::ResultFile& file, const std::string& group, const RunStability& r);
 
-/// The summary keys: per wheelset `<prefix><ws>.sum_y_rms_max_kn`, `.sum_y_margin_kn`
-/// and, for a wheelset with a bogie frame, `.bogie_acceleration_rms_max_m_s2`,
-/// `.bogie_acceleration_margin_m_s2` (margin = limit − max rms, < 0 fails).
+/// The summary keys: per wheelset `<prefix><ws>.sum_y_rms_max`, `.sum_y_margin` [N]
+/// and, for a wheelset with a bogie frame, `.bogie_acceleration_rms_max`,
+/// `.bogie_acceleration_margin` [m/s²] (margin = limit − max rms, < 0 fails).
 std::vector<std::string> run_stability_summary_keys(const vehicle::VehicleParams& params, const std::string& prefix);
 
 /// Sets those keys in `summary`: the values, or null each when `r` is empty.

@@ -15,10 +15,10 @@ std::vector<std::string> yaw_dampers(const vehicle::VehicleParams& p) {
   return out;
 }
 
-/// rms of channel `path`, or null when the run has no samples of it.
-nlohmann::json channel_rms_kilo(const TimeDomainResult& r, const std::string& path) {
+/// rms of channel `path` [its unit], or null when the run has no samples of it.
+nlohmann::json channel_rms(const TimeDomainResult& r, const std::string& path) {
   for (const Channel& c : r.channels)
-    if (c.path == path && !c.values.empty()) return rms(c.values) * 1e-3;
+    if (c.path == path && !c.values.empty()) return rms(c.values);
   return nullptr;
 }
 
@@ -32,8 +32,8 @@ double rms(const std::vector<double>& x) {
 
 std::vector<std::string> summary_keys(const TimeDomainScenario& scenario) {
   std::vector<std::string> keys;
-  for (const std::string& w : wheelset_names(scenario.vehicle)) keys.push_back(w + ".sum_y_rms_kn");
-  for (const std::string& d : yaw_dampers(scenario.vehicle)) keys.push_back(d + ".force_rms_kn");
+  for (const std::string& w : wheelset_names(scenario.vehicle)) keys.push_back(w + ".sum_y_rms");
+  for (const std::string& d : yaw_dampers(scenario.vehicle)) keys.push_back(d + ".force_rms");
   for (std::string& k : run_stability_summary_keys(scenario.vehicle, "en14363.")) keys.push_back(std::move(k));
   return keys;
 }
@@ -42,9 +42,9 @@ nlohmann::json summary_json(const TimeDomainScenario& scenario, const TimeDomain
                             const std::optional<RunStability>& stability) {
   nlohmann::json s = nlohmann::json::object();
   for (const std::string& w : wheelset_names(scenario.vehicle))
-    s[w + ".sum_y_rms_kn"] = channel_rms_kilo(result, "wheelsets/" + w + "/sum_y");
+    s[w + ".sum_y_rms"] = channel_rms(result, "wheelsets/" + w + "/sum_y");
   for (const std::string& d : yaw_dampers(scenario.vehicle))
-    s[d + ".force_rms_kn"] = channel_rms_kilo(result, "dampers/" + d + "/force");
+    s[d + ".force_rms"] = channel_rms(result, "dampers/" + d + "/force");
   add_run_stability_summary(s, scenario.vehicle, "en14363.", stability);
   return s;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The flat "summary" of a `time_domain` JSON report, for the regression suite:
-// `<ws>.sum_y_rms_kn` per wheelset, `<damper>.force_rms_kn` per yaw damper, and
+// `<ws>.sum_y_rms` [N] per wheelset, `<damper>.force_rms` [N] per yaw damper, and
 // the EN 14363 keys under `en14363.` (en14363_report.hpp). Values a run cannot
 // give (EN 14363 on a record shorter than one 100 m window) are null.
 
