@@ -46,9 +46,9 @@ Layout::Layout(std::vector<Segment> segments) : segments_(std::move(segments)) {
     }
   }
   start_.reserve(segments_.size() + 1);
-  start_.push_back(evaluate(0, 0.0));
+  start_.push_back(evaluate(0, 0.0, true));
   for (std::size_t i = 0; i < segments_.size(); ++i) {
-    start_.push_back(evaluate(i, segments_[i].length));
+    start_.push_back(evaluate(i, segments_[i].length, true));
   }
 }
 
@@ -61,9 +61,11 @@ std::size_t Layout::segment_index(double s) const {
 
 // State at local arc length u ∈ [0, length] in segment i; uses start_[i] when it exists
 // (start_[0] is built from the origin). Heading is exact (quadratic in u); x and y are
-// ∫ cos ψ, ∫ sin ψ by 8-point Gauss–Legendre on panels of at most 5 m, error < 1e-12 m
-// per km at the curvatures allowed (tested against the closed-form circle).
-LayoutPoint Layout::evaluate(std::size_t i, double u) const {
+// closed-form on tangents and arcs and, on a clothoid, ∫ cos ψ, ∫ sin ψ by 8-point
+// Gauss–Legendre on panels of at most 5 m, error < 1e-12 m per km at the curvatures
+// allowed (tested against the closed-form circle); without `with_position` x, y stay at
+// the segment start's.
+LayoutPoint Layout::evaluate(std::size_t i, double u, bool with_position) const {
   const Segment& g = segments_[i];
   LayoutPoint p0;
   if (i < start_.size()) {
@@ -89,7 +91,14 @@ LayoutPoint Layout::evaluate(std::size_t i, double u) const {
                                     0.2223810344533745, 0.1012285362903763};
   double dx = 0.0;
   double dy = 0.0;
-  if (u > 0.0) {
+  if (with_position && dk == 0.0) {
+    // Constant curvature: the chord 2 sin(κu/2)/κ (→ u on a tangent) at the mean heading,
+    // exact and O(1); quadrature here cost 5000 panels per call at 25 km down a tangent.
+    const double half_turn = 0.5 * k0 * u;
+    const double chord = std::abs(half_turn) < 1e-8 ? u : 2.0 * std::sin(half_turn) / k0;
+    dx = chord * std::cos(p0.heading + half_turn);
+    dy = chord * std::sin(p0.heading + half_turn);
+  } else if (with_position && u > 0.0) {
     const int panels = static_cast<int>(std::ceil(u / max_panel));
     const double h = u / panels;
     for (int k = 0; k < panels; ++k) {
@@ -123,7 +132,17 @@ LayoutPoint Layout::at(double s) const {
     throw std::out_of_range(msg.str());
   }
   const std::size_t i = segment_index(s);
-  return evaluate(i, s - start_[i].s);
+  return evaluate(i, s - start_[i].s, true);
+}
+
+LayoutPoint Layout::alignment_at(double s) const {
+  if (!(s >= 0.0 && s <= length())) {
+    std::ostringstream msg;
+    msg << "layout: s: expected 0 <= s <= " << length() << " m, got " << s;
+    throw std::out_of_range(msg.str());
+  }
+  const std::size_t i = segment_index(s);
+  return evaluate(i, s - start_[i].s, false);
 }
 
 }  // namespace raildyn::track

@@ -56,12 +56,15 @@ class Layout {
   double length() const { return start_.back().s; }
   /// State at arc length s ∈ [0, length()]; throws std::out_of_range outside.
   LayoutPoint at(double s) const;
+  /// The same without the ground position (x, y are those of the segment's start): heading,
+  /// curvature, cant and their derivatives in O(1) also on clothoids, for per-step use.
+  LayoutPoint alignment_at(double s) const;
   /// Segments as given.
   const std::vector<Segment>& segments() const { return segments_; }
 
  private:
   std::size_t segment_index(double s) const;
-  LayoutPoint evaluate(std::size_t i, double u) const;
+  LayoutPoint evaluate(std::size_t i, double u, bool with_position) const;
 
   std::vector<Segment> segments_;
   std::vector<LayoutPoint> start_;  // state at the start of each segment, plus the end

@@ -171,7 +171,7 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
   };
   double kappa = 0.0, cant = 0.0;
   if (track_.layout) {
-    const track::LayoutPoint lp = track_.layout->at(op.s);
+    const track::LayoutPoint lp = track_.layout->alignment_at(op.s);
     kappa = lp.curvature;
     cant = lp.cant;
   }
@@ -211,7 +211,7 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
         ra_ss = irr.curvature(Channel::cross_level, s_w);
         gauge = irr.value(Channel::gauge, s_w);
       }
-      if (track_.layout) ra += track_.layout->at(s_w).cant - cant;  // local cant relative to T's banking
+      if (track_.layout) ra += track_.layout->alignment_at(s_w).cant - cant;  // local cant relative to T's banking
       ya += 0.5 * kappa * x_w * x_w;  // centreline under the wheelset, constant-curvature chord offset
       st.y = d[1];
       st.y_dot = dv[1];

@@ -63,6 +63,37 @@ TEST(Layout, ArcPositionsMatchCircle) {
   EXPECT_LT(right.at(100.0).y, 0.0);
 }
 
+// A tangent after a curve, far down the line: the position is the curve's end plus s along
+// its heading, at 30 km as at 30 m (the closed form, not a quadrature that grows with s).
+TEST(Layout, FarDownATangentThePositionIsExact) {
+  const Layout L({{SegmentKind::clothoid, 80.0, 1e-3, 0.0},
+                  {SegmentKind::arc, 100.0, 1e-3, 0.0},
+                  {SegmentKind::clothoid, 80.0, 0.0, 0.0},
+                  {SegmentKind::tangent, 30000.0, 0.0, 0.0}});
+  const LayoutPoint end = L.at(260.0);
+  for (const double u : {30.0, 12345.6, 30000.0}) {
+    const LayoutPoint p = L.at(260.0 + u);
+    EXPECT_NEAR(p.x, end.x + u * std::cos(end.heading), 1e-9 * u) << u;
+    EXPECT_NEAR(p.y, end.y + u * std::sin(end.heading), 1e-9 * u) << u;
+    EXPECT_DOUBLE_EQ(p.heading, end.heading);
+  }
+}
+
+// alignment_at() gives at()'s heading, curvature, cant and derivatives everywhere.
+TEST(Layout, AlignmentAtAgreesWithAtWithoutThePosition) {
+  const Layout L = s_curve();
+  for (double s = 0.0; s <= L.length(); s += 13.7) {
+    const LayoutPoint p = L.at(s), a = L.alignment_at(s);
+    EXPECT_DOUBLE_EQ(a.s, p.s);
+    EXPECT_DOUBLE_EQ(a.heading, p.heading) << s;
+    EXPECT_DOUBLE_EQ(a.curvature, p.curvature) << s;
+    EXPECT_DOUBLE_EQ(a.dcurvature_ds, p.dcurvature_ds) << s;
+    EXPECT_DOUBLE_EQ(a.cant, p.cant) << s;
+    EXPECT_DOUBLE_EQ(a.dcant_ds, p.dcant_ds) << s;
+  }
+  EXPECT_THROW(L.alignment_at(L.length() + 1.0), std::out_of_range);
+}
+
 // A clothoid from zero curvature against the Fresnel series
 // y = a s³/6 - a³ s⁷/336 + a⁵ s¹¹/42240 - ..., a = dκ/ds (next term 1.6e-10 m here).
 TEST(Layout, ClothoidOffsetMatchesFresnelSeries) {
