@@ -13,6 +13,9 @@ namespace raildyn::damper {
 namespace {
 
 constexpr double kMinPistonMass = 3.0;  // [kg]: the rod alone weighs that (spec 5.4)
+// |v|/v_ε beyond which the joint velocity's Newton starts from the sliding root [-]:
+// there 1 − tanh(5) = 9e-5, so that start is already within 1e-4 γ/β of the root.
+constexpr double kSlidingStart = 5.0;
 
 // Signal layout: pressures, then 4 properties per chamber, then 3 values per
 // flow path, then the scalars. Fixed whatever is enabled.
@@ -170,8 +173,13 @@ double solve_joint_velocity(double alpha, double beta, double gamma, double v_ep
   if (gamma == 0.0) return alpha / beta;
   double lo = (alpha - gamma) / beta;
   double hi = (alpha + gamma) / beta;
-  // Start from the linearised friction law, valid near sticking.
-  double v = std::clamp(alpha / (beta + gamma / v_eps), lo, hi);
+  // Start from the sliding root (friction saturated at ±γ) when it lies beyond the
+  // smoothing band, where Newton from it converges in one or two steps; else from the
+  // linearised friction law, valid near sticking.
+  const double sliding = (alpha - std::copysign(gamma, alpha)) / beta;
+  double v = std::abs(sliding) > kSlidingStart * v_eps && sliding * alpha > 0.0
+                 ? sliding
+                 : std::clamp(alpha / (beta + gamma / v_eps), lo, hi);
   for (int iteration = 0; iteration < 100; ++iteration) {
     const double t = std::tanh(v / v_eps);
     const double g = alpha - beta * v - gamma * t;
@@ -182,8 +190,10 @@ double solve_joint_velocity(double alpha, double beta, double gamma, double v_ep
     }
     const double slope = -beta - gamma * (1.0 - t * t) / v_eps;
     double next = v - g / slope;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    // Converged before the bracket test: a root at the bracket's end (the sliding root,
+    // friction saturated) must not be thrown to the bracket's middle by the test.
     if (std::abs(next - v) <= 1e-14 * std::max(std::abs(next), v_eps)) return next;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     v = next;
   }
   return v;

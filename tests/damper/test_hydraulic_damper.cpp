@@ -528,6 +528,33 @@ TEST(HydraulicDamper, DampedJointsBalanceTheForceExactly) {
   }
 }
 
+TEST(HydraulicDamper, DampedJointsBalanceTheForceWhileSliding) {
+  // Expected: the balance k_s (x − x_p) + c_s (ẋ − v_p) = F_hyd + F_c tanh(v_p/v_ε) from
+  // sticking (v_p < v_ε) to sliding at 180 v_ε, where the root lies at the end of the
+  // Newton bracket (α ∓ F_c)/c_s (the solver starts there when |v_p| > 5 v_ε; it must not
+  // leave it for the bracket's middle and stop short). Checked from the outside: ż[x_p] = v_p.
+  HydraulicDamperParams p = everything_on();
+  p.end_joints.damping = 1e4;
+  const HydraulicDamper d(p);
+  const double k_s = p.end_joints.stiffness, c_s = p.end_joints.damping;
+  const double f_c = p.friction.coulomb_force, v_eps = p.friction.smoothing_velocity;
+  std::vector<double> z_dot(d.num_states());
+  std::vector<double> sig(d.signal_info().size());
+  const Physical s{3e6, 5e5, 1.6e5, 0.002, 0.0};
+  const double f_hyd = s.p_reb * d.annulus_area() + kAtmosphericPressure * d.rod_area() - s.p_com * d.piston_area();
+  // Joint force minus F_hyd [N]: ±2 kN slides at ~0.18 m/s, ±300 N at ~0.01 m/s, ±100 N sticks.
+  for (double excess : {-2000.0, -300.0, -100.0, 100.0, 300.0, 2000.0}) {
+    const double x_p = s.x - (f_hyd + excess) / k_s;
+    const std::vector<double> z = make_state(d, s, x_p);
+    ASSERT_TRUE(d.evaluate({0.0, s.x, s.x_dot}, z, z_dot, sig).valid);
+    const double v_p = z_dot[*d.piston_position_index()];
+    EXPECT_NEAR(sig[signal_index(d, "force_hydraulic")], f_hyd, 1e-9 * f_hyd);
+    const double joint = k_s * (s.x - x_p) + c_s * (s.x_dot - v_p);
+    EXPECT_NEAR(joint, f_hyd + f_c * std::tanh(v_p / v_eps), 1e-9 * std::abs(joint)) << excess;
+    if (std::abs(excess) > 1000.0) EXPECT_GT(std::abs(v_p), 100.0 * v_eps) << excess;  // the sliding case is reached
+  }
+}
+
 TEST(HydraulicDamper, ThermalStateRelaxesToAmbient) {
   // Expected: spec 5.5 at rest, m c_p Ṫ = −hA (T − T_amb).
   HydraulicDamperParams p;
