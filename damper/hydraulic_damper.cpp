@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "damper/fast_tanh.hpp"
+
 namespace raildyn::damper {
 namespace {
 
@@ -181,7 +183,7 @@ double solve_joint_velocity(double alpha, double beta, double gamma, double v_ep
                  ? sliding
                  : std::clamp(alpha / (beta + gamma / v_eps), lo, hi);
   for (int iteration = 0; iteration < 100; ++iteration) {
-    const double t = std::tanh(v / v_eps);
+    const double t = fast_tanh(v / v_eps);
     const double g = alpha - beta * v - gamma * t;
     if (g > 0.0) {
       lo = v;
@@ -542,7 +544,7 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
     }
     v_p = solve_joint_velocity(alpha, beta, f_c, v_eps);
   }
-  const double force_friction = friction ? f_c * std::tanh(v_p / v_eps) : 0.0;
+  const double force_friction = friction ? f_c * fast_tanh(v_p / v_eps) : 0.0;
   const double piston_force = force_hydraulic + force_friction;
   if (index_piston_position_) {
     force = joints.stiffness * (x - x_p) + joints.damping * (input.stroke_rate - v_p);

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "damper/fast_tanh.hpp"
+
 namespace raildyn::damper {
 namespace {
 
@@ -84,7 +86,7 @@ Orifice::Orifice(const OrificeParams& params, const FlowLawParams& law, std::str
 }
 
 double Orifice::thin_coefficient(double flow_number) const {
-  return thin_limit_ * std::tanh(thin_scale_ * flow_number);
+  return thin_limit_ * fast_tanh(thin_scale_ * flow_number);
 }
 
 double Orifice::short_coefficient(double flow_number) const {
