@@ -1,7 +1,7 @@
 # Hydraulic yaw damper: the `production` set, the yaw damper the vehicle uses
 # (spec damper.md section 6, vehicle.md section 2 variant `hydraulic`): the
 # paper geometry, fluid and reservoir with friction (200 N), massless end joints
-# (10 MN/m) and the three relief valves on, and its orifices, bleeds and valves
+# (10 MN/m, 10 kN*s/m) and the three relief valves on, and its orifices, bleeds and valves
 # calibrated to the vehicle's yaw-damper target: peak force in a +-5 mm sine
 # test at the nominal peak velocity v = 2 pi f X of F(v) = 750 kN*s/m * v up to
 # the blow-off at 0.016 m/s (12 kN), then 40 kN*s/m (15.36 kN at 0.1 m/s).
@@ -30,16 +30,17 @@
 # the errors over their tolerances, the rebound-compression difference, a
 # rebound chamber below P_sat and a pressure above 10 MPa.
 #
-# Result (tests/scenarios/test_production_damper.cpp checks it):
+# Result (tests/scenarios/test_production_damper.cpp checks it; calibrated with c_s = 0,
+# then the joint damping c_s = 10 kN*s/m added below moved the peaks by -0.12 % at most):
 #   v [m/s]  target [N]  rebound [N]      compression [N]   tolerance
-#   0.005    3750        3904 (+4.1 %)    4045 (+7.9 %)     25 %
-#   0.010    7500        7751 (+3.4 %)    7644 (+1.9 %)     10 %
-#   0.016    12000       11725 (-2.3 %)   11508 (-4.1 %)    10 %
-#   0.050    13360       13420 (+0.4 %)   13488 (+1.0 %)    10 %
-#   0.100    15360       15578 (+1.4 %)   15680 (+2.1 %)    10 %
-# Rebound and compression within 3.5 % of each other; the largest chamber
+#   0.005    3750        3904 (+4.1 %)    4044 (+7.9 %)     25 %
+#   0.010    7500        7749 (+3.3 %)    7642 (+1.9 %)     10 %
+#   0.016    12000       11723 (-2.3 %)   11500 (-4.2 %)    10 %
+#   0.050    13360       13419 (+0.4 %)   13486 (+0.9 %)    10 %
+#   0.100    15360       15560 (+1.3 %)   15661 (+2.0 %)    10 %
+# Rebound and compression within 3.6 % of each other; the largest chamber
 # pressure is 8.3 MPa (at 0.1 m/s), inside the orifice-working stage; the
-# rebound chamber stays at >= 0.995 bar (0.2 % below P_sat at the knee).
+# rebound chamber stays at >= 0.99 bar (2.2 % below P_sat at the knee; 0.995 bar before c_s).
 type: hydraulic
 chamber_states: masses        # masses (recommended: mass conserved) | pressures (as the paper)
 
@@ -136,10 +137,22 @@ piston_compression_bleed:     # laminar capillary, compression -> rebound only (
   diameter: 0.461357 mm       # calibrated: the compression low-speed path through the piston
   length: 10 mm               # >= 20 diameters
 
+# End joints: rubber is viscoelastic, so the joints get a damping c_s in parallel with
+# k_s. As a Kelvin-Voigt element its loss factor eta = omega c_s / k_s is 0.013 at 2 Hz,
+# 0.063 at 10 Hz (hunting) and 0.18 at 28 Hz (the track's highest excitation); filled
+# elastomers have 0.05-0.2 (a typical figure, not this joint's data sheet: verify).
+# Below 4 Hz it is under 2.5 % of k_s, so the target test (0.16-3.2 Hz) hardly sees it.
+# It also makes the massless piston well conditioned. With c_s = 0 the piston velocity
+# v_p follows from the friction force F_c tanh(v_p/v_eps) near saturation (loaded, the
+# leakage lets the piston creep at 2-6 v_eps), whose slope F_c/v_eps sech^2 falls to
+# ~300 N*s/m there; only the Baumgarte term tau (k_s + hydraulic stiffness) ~ 550 N*s/m
+# bounds dv_p/dF, and x_p dominated the local error of 130 000 of hs_emu's 182 000
+# steps (2.7x the steps, 10x the Jacobians of the Maxwell damper, bench/vehicle_bench).
+# With c_s, v_p solves k_s (x - x_p) + c_s (x' - v_p) = F_hyd + F_f(v_p): slope >= c_s.
 end_joints:                   # spec 5.4, rubber joints in series, both ends, massless
   enabled: true
   stiffness: 10 MN/m          # k_s
-  damping: 0 N*s/m            # c_s
+  damping: 10 kN*s/m          # c_s, the rubber's own loss (Kelvin-Voigt, see above)
   piston_mass: 0 kg           # 0: massless joints; else >= 3 kg
   constraint_time_constant: 0.01 ms   # Baumgarte tau of massless joints with c_s = 0
 

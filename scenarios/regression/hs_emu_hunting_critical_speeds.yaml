@@ -16,15 +16,15 @@ mode: list
 parameters:
   - {key: solver.relative_tolerance, values: [1e-5]}   # the base's own value: one case, the main job as shipped
 expect:
-  - {key: case_00.hydraulic.nonlinear_critical_speed_kmh, value: 387.427, tolerance: 0.3}
+  - {key: case_00.hydraulic.nonlinear_critical_speed_kmh, value: 388.465, tolerance: 0.3}
   - {key: case_00.maxwell_equivalent.nonlinear_critical_speed_kmh, value: 450.533, tolerance: 0.3}
-  - {key: case_00.maxwell_fitted.nonlinear_critical_speed_kmh, value: 384.172, tolerance: 0.3}
-  - {key: case_00.hydraulic.linear_critical_speed_kmh, value: 482.81, tolerance: 5}
+  - {key: case_00.maxwell_fitted.nonlinear_critical_speed_kmh, value: 384.686, tolerance: 0.3}
+  - {key: case_00.hydraulic.linear_critical_speed_kmh, value: 485.94, tolerance: 5}
   - {key: case_00.maxwell_equivalent.linear_critical_speed_kmh, value: 789.06, tolerance: 5}
   - {key: case_00.maxwell_fitted.linear_critical_speed_kmh, value: 664.06, tolerance: 5}
-  - {key: case_00.hydraulic.hunting_frequency_hz, value: 9.9967, tolerance: 0.02}
+  - {key: case_00.hydraulic.hunting_frequency_hz, value: 9.9897, tolerance: 0.02}
   - {key: case_00.maxwell_equivalent.hunting_frequency_hz, value: 10.5029, tolerance: 0.02}
-  - {key: case_00.maxwell_fitted.hunting_frequency_hz, value: 9.9965, tolerance: 0.02}
-  - {key: case_00.hydraulic.limit_cycle_amplitude_mm, value: 0.95111, tolerance: 1 %}
+  - {key: case_00.maxwell_fitted.hunting_frequency_hz, value: 9.9971, tolerance: 0.02}
+  - {key: case_00.hydraulic.limit_cycle_amplitude_mm, value: 0.95193, tolerance: 1 %}
   - {key: case_00.maxwell_equivalent.limit_cycle_amplitude_mm, value: 0.69606, tolerance: 1 %}
-  - {key: case_00.maxwell_fitted.limit_cycle_amplitude_mm, value: 0.96121, tolerance: 1 %}
+  - {key: case_00.maxwell_fitted.limit_cycle_amplitude_mm, value: 0.95672, tolerance: 1 %}

@@ -4,8 +4,9 @@
 # point) of the smallest, calibrated and largest orifices. case_02 is the calibrated damper:
 # its values equal production_target.yaml's, which the sweep reproduces through `--set`.
 # Expected values: `raildyn run scenarios/sweep/production_piston_orifices.yaml --json`
-# (rtol 1e-6), 7 significant digits; tolerance 0.05 % as in production_target.yaml (the
-# solver's error on these peaks is at most 1.13e-4). About 2 s on one core.
+# (rtol 1e-6), 7 significant digits; tolerance 0.05 % (the solver's error on the target
+# test's peaks was at most 1.13e-4 before the end joints had their damping c_s, 2.2e-5
+# since; production_target.yaml now pins them to 0.01 %). About 2 s on one core.
 kind: sweep
 description: regression, production damper, piston orifices 0.18-0.21 mm, on the target test
 base: production_target.yaml
@@ -15,9 +16,9 @@ parameters:
   - {key: dampers.production.orifice1.diameter, values: [0.18 mm, 0.1865 mm, 0.192955 mm, 0.2 mm, 0.21 mm]}
   - {key: dampers.production.orifice2.diameter, values: [0.18 mm, 0.1865 mm, 0.192955 mm, 0.2 mm, 0.21 mm]}
 expect:
-  - {key: case_00.production.sine_5mm_0.159155Hz.peak_rebound_force, value: 4038.07 N, tolerance: 0.05 %}
-  - {key: case_00.production.sine_5mm_0.159155Hz.peak_compression_force, value: 4088.586 N, tolerance: 0.05 %}
-  - {key: case_02.production.sine_5mm_0.159155Hz.peak_rebound_force, value: 3904.182 N, tolerance: 0.05 %}
-  - {key: case_02.production.sine_5mm_0.159155Hz.peak_compression_force, value: 4044.707 N, tolerance: 0.05 %}
-  - {key: case_04.production.sine_5mm_0.159155Hz.peak_rebound_force, value: 3715.916 N, tolerance: 0.05 %}
-  - {key: case_04.production.sine_5mm_0.159155Hz.peak_compression_force, value: 3981.019 N, tolerance: 0.05 %}
+  - {key: case_00.production.sine_5mm_0.159155Hz.peak_rebound_force, value: 4037.744 N, tolerance: 0.05 %}
+  - {key: case_00.production.sine_5mm_0.159155Hz.peak_compression_force, value: 4088.291 N, tolerance: 0.05 %}
+  - {key: case_02.production.sine_5mm_0.159155Hz.peak_rebound_force, value: 3903.885 N, tolerance: 0.05 %}
+  - {key: case_02.production.sine_5mm_0.159155Hz.peak_compression_force, value: 4044.398 N, tolerance: 0.05 %}
+  - {key: case_04.production.sine_5mm_0.159155Hz.peak_rebound_force, value: 3715.623 N, tolerance: 0.05 %}
+  - {key: case_04.production.sine_5mm_0.159155Hz.peak_compression_force, value: 3980.754 N, tolerance: 0.05 %}
