@@ -168,25 +168,34 @@ TEST(Comparison, ShippedMaxwellVsHydraulicFindings) {
   // Production (calibrated with laminar bleeds to the bilinear target):
   // maxwell_equivalent, the target law with the target's k_s = 10 MN/m, is too stiff at
   // small amplitude: the oil column adds compliance (the fitted k_s is 8.1 MN/m), so
-  // the equivalent overestimates the peak rebound force by more than 10 % and the
-  // dissipated energy by more than 25 % at 0.5 and 1 mm (measured +15..29 %, +28..45 %).
-  for (const char* name : {"sine_0.5mm_2Hz", "sine_0.5mm_8Hz", "sine_0.5mm_15Hz", "sine_1mm_2Hz", "sine_1mm_6Hz"}) {
+  // the equivalent overestimates the peak rebound force by more than 10 % at 0.5 and
+  // 1 mm (measured +16..30 %) and the dissipated energy by more than 25 % at 2 Hz and at
+  // 1 mm, 6 Hz (measured +28..38 %).
+  for (const char* name : {"sine_0.5mm_2Hz", "sine_0.5mm_8Hz", "sine_0.5mm_15Hz", "sine_1mm_2Hz", "sine_1mm_6Hz"})
     EXPECT_GT(row(result, "maxwell_equivalent", name).peak_rebound_error, 0.10) << name;
+  for (const char* name : {"sine_0.5mm_2Hz", "sine_1mm_2Hz", "sine_1mm_6Hz"})
     EXPECT_GT(row(result, "maxwell_equivalent", name).energy_error, 0.25) << name;
-  }
-  // Where the fitted Maxwell is adequate: production's peak forces within 7 % in every
-  // case of the matrix (measured at most 6.5 % rebound, 6.0 % compression), the force
-  // history within 7 % RMS (measured at most 6.8 %).
+  // At 0.5 mm the end joints' damping c_s (production.yaml), which neither Maxwell element
+  // has, dissipates more as the frequency rises: at 15 Hz production dissipates more than
+  // the equivalent (measured −16 %; +20 % at 8 Hz).
+  EXPECT_LT(row(result, "maxwell_equivalent", "sine_0.5mm_15Hz").energy_error, 0.0);
+  // Where the fitted Maxwell is adequate: production's peak forces within 7.5 % in every
+  // case of the matrix (measured at most 7.2 % rebound at 0.5 mm, 2 Hz, 6.7 % compression),
+  // the force history within 7 % RMS up to 6 Hz (measured at most 6.8 %); above, at 0.5 mm,
+  // the joints' damping again: 7.2 % at 8 Hz rising to 11.4 % at 15 Hz.
   for (const auto& p : result.pairs)
     if (p.pair.candidate == "maxwell_fitted")
       for (const auto& c : p.cases) {
-        EXPECT_LT(std::abs(c.metrics.peak_rebound_error), 0.07) << c.spec.name;
-        EXPECT_LT(std::abs(c.metrics.peak_compression_error), 0.07) << c.spec.name;
-        EXPECT_LT(c.metrics.rms_force_error, 0.07) << c.spec.name;
+        EXPECT_LT(std::abs(c.metrics.peak_rebound_error), 0.075) << c.spec.name;
+        EXPECT_LT(std::abs(c.metrics.peak_compression_error), 0.075) << c.spec.name;
+        if (c.spec.frequency <= 6.0) {
+          EXPECT_LT(c.metrics.rms_force_error, 0.07) << c.spec.name;
+        }
       }
+  EXPECT_GT(row(result, "maxwell_fitted", "sine_0.5mm_15Hz").rms_force_error, 0.10);
   // ... and where even the fitted one cannot follow: the F-v hysteresis at large stroke
-  // (area low by more than 10 %, measured -12.9..-24.4 %) and the energy at 0.5 mm,
-  // 15 Hz (low by more than 15 %, measured -17.2 %).
+  // (area low by more than 10 %, measured -12.9..-24.5 %) and the energy at 0.5 mm,
+  // 15 Hz (low by more than 15 %, measured -47.3 %; -16.7 % with c_s = 0).
   for (const char* name : {"sine_5mm_0.2Hz", "sine_5mm_0.5Hz", "sine_10mm_0.2Hz", "sine_10mm_0.4Hz"})
     EXPECT_LT(row(result, "maxwell_fitted", name).hysteresis_area_error, -0.10) << name;
   EXPECT_LT(row(result, "maxwell_fitted", "sine_0.5mm_15Hz").energy_error, -0.15);
