@@ -551,7 +551,9 @@ TEST(HydraulicDamper, DampedJointsBalanceTheForceWhileSliding) {
     EXPECT_NEAR(sig[signal_index(d, "force_hydraulic")], f_hyd, 1e-9 * f_hyd);
     const double joint = k_s * (s.x - x_p) + c_s * (s.x_dot - v_p);
     EXPECT_NEAR(joint, f_hyd + f_c * std::tanh(v_p / v_eps), 1e-9 * std::abs(joint)) << excess;
-    if (std::abs(excess) > 1000.0) EXPECT_GT(std::abs(v_p), 100.0 * v_eps) << excess;  // the sliding case is reached
+    if (std::abs(excess) > 1000.0) {
+      EXPECT_GT(std::abs(v_p), 100.0 * v_eps) << excess;  // the sliding case is reached
+    }
   }
 }
 
