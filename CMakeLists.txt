@@ -16,7 +16,7 @@ target_compile_options(raildyn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
-                                               sunmatrixsparse sunlinsolklu)
+                                               sunmatrixsparse sunlinsolklu sunnonlinsolfixedpoint)
 find_package(yaml-cpp REQUIRED)
 if(NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)  # 0.7 names the target plain yaml-cpp

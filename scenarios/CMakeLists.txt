@@ -88,7 +88,8 @@ target_include_directories(raildyn_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(raildyn_scenarios
   PUBLIC raildyn_damper raildyn_wheelrail raildyn_track raildyn_vehicle yaml-cpp::yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE raildyn_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-          SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu hdf5::hdf5)
+          SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
+          SUNDIALS::sunnonlinsolfixedpoint hdf5::hdf5)
 target_compile_definitions(raildyn_scenarios PUBLIC RAILDYN_VERSION="${PROJECT_VERSION}")
 
 add_executable(raildyn cli/main.cpp cli/commands.cpp cli/run_support.cpp cli/run_damper_rig.cpp

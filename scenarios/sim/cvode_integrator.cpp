@@ -6,6 +6,7 @@
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
 #include <cmath>
@@ -44,6 +45,7 @@ struct CvodeIntegrator::Impl {
   N_Vector abstol = nullptr;
   SUNMatrix jac = nullptr;
   SUNLinearSolver solver = nullptr;
+  SUNNonlinearSolver fixed_point = nullptr;  // Adams only
   // Sparse path (the system gave a pattern): grouped differences into a KLU matrix.
   std::optional<GroupedDifferenceJacobian> grouped;
   std::vector<double> increments;  // difference step per column [unit of y_j]
@@ -60,6 +62,7 @@ struct CvodeIntegrator::Impl {
   ~Impl() {
     if (mem) CVodeFree(&mem);
     if (solver) SUNLinSolFree(solver);
+    if (fixed_point) SUNNonlinSolFree(fixed_point);
     if (jac) SUNMatDestroy(jac);
     if (abstol) N_VDestroy(abstol);
     if (y) N_VDestroy(y);
@@ -132,9 +135,11 @@ struct CvodeIntegrator::Impl {
     long value = 0;
     CVodeGetNumSteps(mem, &s.steps);
     CVodeGetNumRhsEvals(mem, &s.rhs_evaluations);
-    CVodeGetNumLinRhsEvals(mem, &value);
-    s.rhs_evaluations += value + jacobian_rhs;
-    CVodeGetNumJacEvals(mem, &s.jacobian_evaluations);
+    if (solver) {  // no linear solver with fixed-point iterations
+      CVodeGetNumLinRhsEvals(mem, &value);
+      s.rhs_evaluations += value + jacobian_rhs;
+      CVodeGetNumJacEvals(mem, &s.jacobian_evaluations);
+    }
     CVodeGetNumErrTestFails(mem, &s.error_test_failures);
     CVodeGetNumNonlinSolvConvFails(mem, &s.nonlinear_convergence_failures);
     return s;
@@ -182,14 +187,20 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
   std::copy(options.absolute_tolerances.begin(), options.absolute_tolerances.end(),
             N_VGetArrayPointer(s.abstol));
 
-  s.mem = CVodeCreate(CV_BDF, s.ctx);
+  const bool adams = options.method == IntegrationMethod::adams;
+  s.mem = CVodeCreate(adams ? CV_ADAMS : CV_BDF, s.ctx);
   if (!s.mem) throw std::runtime_error("CVodeCreate failed");
   s.check(CVodeSetErrHandlerFn(s.mem, &Impl::error_handler, &s), "CVodeSetErrHandlerFn");
   s.check(CVodeInit(s.mem, &Impl::rhs, t0, s.y), "CVodeInit");
   s.check(CVodeSetUserData(s.mem, &s), "CVodeSetUserData");
   s.check(CVodeSVtolerances(s.mem, options.relative_tolerance, s.abstol), "CVodeSVtolerances");
-  const std::vector<std::pair<std::size_t, std::size_t>> entries = system.jacobian_pattern();
-  if (entries.empty()) {
+  const std::vector<std::pair<std::size_t, std::size_t>> entries =
+      adams ? std::vector<std::pair<std::size_t, std::size_t>>{} : system.jacobian_pattern();
+  if (adams) {
+    s.fixed_point = SUNNonlinSol_FixedPoint(s.y, 0, s.ctx);  // no Anderson acceleration
+    if (!s.fixed_point) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
+    s.check(CVodeSetNonlinearSolver(s.mem, s.fixed_point), "CVodeSetNonlinearSolver");
+  } else if (entries.empty()) {
     s.jac = SUNDenseMatrix(n, n, s.ctx);
     s.solver = SUNLinSol_Dense(s.y, s.jac, s.ctx);
     s.check(CVodeSetLinearSolver(s.mem, s.solver, s.jac), "CVodeSetLinearSolver");

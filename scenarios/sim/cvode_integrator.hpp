@@ -1,9 +1,10 @@
 #pragma once
-// Variable-order BDF integration of an OdeSystem with SUNDIALS CVODE. Systems
-// without a Jacobian pattern: dense direct solver, CVODE's difference-quotient
-// Jacobian. With a pattern: KLU sparse solver, the Jacobian by grouped
-// differences over the pattern (grouped_jacobian.hpp). Only this file and its
-// .cpp include SUNDIALS.
+// Variable-order integration of an OdeSystem with SUNDIALS CVODE. BDF (the
+// default): systems without a Jacobian pattern get the dense direct solver and
+// CVODE's difference-quotient Jacobian; with a pattern, the KLU sparse solver and
+// the Jacobian by grouped differences over the pattern (grouped_jacobian.hpp).
+// Adams: fixed-point corrector, no Jacobian. Only this file and its .cpp include
+// SUNDIALS.
 
 #include <cstddef>
 #include <memory>
@@ -16,13 +17,24 @@
 
 namespace raildyn::sim {
 
+/// Linear multistep family and corrector iteration.
+enum class IntegrationMethod {
+  /// BDF (orders 1-5) with Newton iterations on the Jacobian: for stiff systems.
+  bdf,
+  /// Adams-Moulton (orders 1-12) with fixed-point corrector iterations: no Jacobian and
+  /// no linear solves. For systems whose fastest modes the accuracy-limited step resolves
+  /// anyway (h |λ|max well below 1); a stiff system makes it take stability-limited steps.
+  adams,
+};
+
 struct IntegratorOptions {
+  IntegrationMethod method = IntegrationMethod::bdf;
   double relative_tolerance = 1e-6;           ///< CVODE rtol [-]
   std::vector<double> absolute_tolerances;    ///< per state, in the state's unit; size() == system size
   double max_step = 0.0;                      ///< largest step [s]; 0 = no limit
   double initial_step = 0.0;                  ///< first step [s]; 0 = CVODE's estimate
   long max_steps_per_output = 100000;         ///< internal steps allowed between two outputs
-  int max_order = 5;                          ///< BDF order limit (1..5)
+  int max_order = 5;                          ///< order limit (BDF 1..5, Adams 1..12)
 };
 
 /// Counters over the integrator's lifetime (summed over re-initializations).

@@ -4,3 +4,7 @@ raildyn_add_test(test_sparse_jacobian
   SOURCES test_sparse_jacobian.cpp
   LIBS raildyn_scenarios
   LABELS sim)
+raildyn_add_test(test_integration_methods
+  SOURCES test_integration_methods.cpp
+  LIBS raildyn_scenarios
+  LABELS sim)
