@@ -124,4 +124,41 @@ TEST_F(TimeDomain, ForcedSolverFailureExits3AndKeepsTheData) {
   H5Fclose(file);
 }
 
+// `solver: {method: adams}` (fixed-point Adams, no Jacobian) against the default BDF run
+// of the same scenario: the attribute says which method ran, no Jacobian was formed, and
+// ws1's ΣY agrees sample by sample to 1 % of its peak (both at rtol 1e-6, the kind's
+// default; the disturbed wheelsets' transient is the same motion computed twice).
+TEST_F(TimeDomain, AdamsAgreesWithBdf) {
+  std::vector<double> sum_y[2];
+  for (const bool adams : {false, true}) {
+    const std::string out = (dir_ / (adams ? "adams.h5" : "bdf.h5")).string();
+    const auto o = run_cli("run " + (dir_ / "run.yaml").string() + (adams ? " --set solver.method=adams" : "") +
+                               " -o " + out,
+                           dir_);
+    ASSERT_EQ(o.exit_code, 0) << o.err;
+    const hid_t file = H5Fopen(out.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    const hid_t solver = H5Gopen2(file, "solver", H5P_DEFAULT);
+    ASSERT_GE(solver, 0);
+    EXPECT_EQ(string_attribute(solver, "method"), adams ? "adams" : "bdf");
+    double jacobians = -1.0;
+    const hid_t a = H5Aopen(solver, "jacobian_evaluations", H5P_DEFAULT);
+    H5Aread(a, H5T_NATIVE_DOUBLE, &jacobians);
+    H5Aclose(a);
+    if (adams) EXPECT_EQ(jacobians, 0.0);
+    else EXPECT_GT(jacobians, 0.0);
+    H5Gclose(solver);
+    sum_y[adams ? 1 : 0] = dataset(file, "wheelsets/ws1/sum_y").first;
+    H5Fclose(file);
+  }
+  ASSERT_EQ(sum_y[0].size(), sum_y[1].size());
+  double peak = 0.0, worst = 0.0;
+  for (std::size_t k = 0; k < sum_y[0].size(); ++k) {
+    peak = std::max(peak, std::abs(sum_y[0][k]));
+    worst = std::max(worst, std::abs(sum_y[1][k] - sum_y[0][k]));
+  }
+  EXPECT_GT(peak, 1e3);
+  EXPECT_LT(worst, 0.01 * peak);
+}
+
 }  // namespace raildyn

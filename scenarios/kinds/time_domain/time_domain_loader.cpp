@@ -109,6 +109,9 @@ TimeDomainScenario load_time_domain_scenario(input::Reader& root, const std::fil
 
 void read_solver_settings(input::Reader& root, SolverSettings& solver) {
   input::Reader so = root.child("solver");
+  so.choice("method", solver.method,
+            std::array{input::Choice<sim::IntegrationMethod>{"bdf", sim::IntegrationMethod::bdf},
+                       input::Choice<sim::IntegrationMethod>{"adams", sim::IntegrationMethod::adams}});
   so.optional("relative_tolerance", solver.relative_tolerance, Kind::dimensionless, Check::in_range(1e-12, 1e-2));
   so.optional("absolute_tolerance_factor", solver.absolute_tolerance_factor, Kind::dimensionless, Check::positive());
   so.optional("max_step", solver.max_step, Kind::time, Check::non_negative());

@@ -153,6 +153,7 @@ TimeDomainResult run_time_domain(const TimeDomainScenario& sc) {
     rec.sample(ws, y);
   };
   sim::IntegratorOptions o;
+  o.method = sc.solver.method;
   o.relative_tolerance = sc.solver.relative_tolerance;
   o.absolute_tolerances =
       vehicle_run::absolute_tolerances(model, sc.solver.relative_tolerance, sc.solver.absolute_tolerance_factor);

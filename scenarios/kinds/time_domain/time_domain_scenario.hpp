@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scenarios/kinds/vehicle_run/vehicle_system.hpp"
+#include "scenarios/sim/cvode_integrator.hpp"
 #include "track/irregularity.hpp"
 #include "track/layout.hpp"
 #include "vehicle/vehicle_params.hpp"
@@ -22,6 +23,9 @@ struct FloorPoint {
 };
 
 struct SolverSettings {
+  /// bdf (default) or adams: sim::IntegrationMethod; adams only for runs without
+  /// stiff modes (e.g. Maxwell yaw dampers at speed, not the hydraulic damper).
+  sim::IntegrationMethod method = sim::IntegrationMethod::bdf;
   double relative_tolerance = 1e-6;         ///< CVODE rtol [-]
   double absolute_tolerance_factor = 1.0;   ///< atol = factor × rtol × typical magnitude
   double max_step = 0.0;                    ///< [s]; 0: no limit

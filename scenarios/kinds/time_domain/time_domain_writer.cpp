@@ -16,6 +16,7 @@ void write_time_domain_results(io::ResultFile& file, const TimeDomainScenario& s
   file.set_attribute("solver", "wall_time", r.wall_time, "s");
   file.set_attribute("solver", "equilibrium_iterations", static_cast<double>(r.equilibrium_iterations), "1");
   file.set_attribute("solver", "relative_tolerance", scenario.solver.relative_tolerance, "1");
+  file.set_attribute("solver", "method", scenario.solver.method == sim::IntegrationMethod::adams ? "adams" : "bdf");
 }
 
 }  // namespace raildyn::time_domain
