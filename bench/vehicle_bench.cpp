@@ -2,8 +2,9 @@
 // irregularities (seed 1, deterministic amplitudes, the 300 km/h band), per
 // yaw-damper variant: simulated seconds per wall second, CVODE steps, RHS and
 // Jacobian evaluations (the RHS count includes the grouped difference Jacobian's),
-// error-test and nonlinear-convergence failures at rtol 1e-5, and the accuracy gate: rms ΣY per
-// wheelset and rms yaw-damper force within 1 % of an rtol-1e-8 run.
+// error-test and nonlinear-convergence failures at rtol 1e-5 (Adams for the Maxwell variants,
+// BDF for the hydraulic one), and the accuracy gate: rms ΣY per wheelset and rms yaw-damper
+// force within 1 % of an rtol-1e-8 BDF run.
 // Targets: >= 20 simulated s per wall s with the hydraulic dampers, >= 50 with Maxwell.
 #include <cmath>
 #include <cstdio>
@@ -59,6 +60,12 @@ int main() {
     std::vector<std::pair<std::string, double>> values[2];
     for (int k = 0; k < 2; ++k) {
       s.solver.relative_tolerance = k == 0 ? 1e-5 : 1e-8;
+      // The Maxwell variants have no stiff mode at 300 km/h (fastest eigenvalues -19 ± 261i
+      // and -2 ± 182i 1/s, the bogies' longitudinal modes on the primary and series springs,
+      // against steps of 0.1-1 ms set by accuracy): Adams, no Jacobian. The hydraulic damper's
+      // oil compressibility is stiff: BDF. The reference run is BDF for every variant, so the
+      // gate compares two different methods.
+      s.solver.method = k == 0 && variant != "hydraulic" ? sim::IntegrationMethod::adams : sim::IntegrationMethod::bdf;
       const time_domain::TimeDomainResult r = time_domain::run_time_domain(s);
       if (r.failure) {
         std::printf("%s rtol %g: solver failure at t = %g s, %s: %s\n", variant.c_str(), s.solver.relative_tolerance,
@@ -67,9 +74,10 @@ int main() {
       }
       values[k] = gate_values(r);
       std::printf(
-          "%-19s rtol %.0e: %7.2f simulated s per wall s (%.3f s wall), %ld steps, %ld RHS, %ld Jacobians, "
+          "%-19s %s rtol %.0e: %7.2f simulated s per wall s (%.3f s wall), %ld steps, %ld RHS, %ld Jacobians, "
           "%ld error-test and %ld convergence failures\n",
-          variant.c_str(), s.solver.relative_tolerance, duration / r.wall_time, r.wall_time, r.stats.steps,
+          variant.c_str(), s.solver.method == sim::IntegrationMethod::adams ? "adams" : "bdf  ",
+          s.solver.relative_tolerance, duration / r.wall_time, r.wall_time, r.stats.steps,
           r.stats.rhs_evaluations, r.stats.jacobian_evaluations, r.stats.error_test_failures,
           r.stats.nonlinear_convergence_failures);
       if (k == 0) (variant == "hydraulic" ? hydraulic_cost : maxwell_cost) = r.wall_time;
