@@ -108,8 +108,18 @@ std::size_t Irregularity::interval(double s) const {
   return static_cast<std::size_t>(it - s_.begin()) - 1;
 }
 
-double Irregularity::value(Channel c, double s) const {
+double Irregularity::value(Channel c, double s) const { return value_in(interval(s), c, s); }
+double Irregularity::slope(Channel c, double s) const { return slope_in(interval(s), c, s); }
+double Irregularity::curvature(Channel c, double s) const { return curvature_in(interval(s), c, s); }
+
+std::array<Irregularity::ChannelSample, channel_count> Irregularity::at(double s) const {
   const std::size_t i = interval(s);
+  std::array<ChannelSample, channel_count> out;
+  for (const Channel c : all_channels) out[index(c)] = {value_in(i, c, s), slope_in(i, c, s), curvature_in(i, c, s)};
+  return out;
+}
+
+double Irregularity::value_in(std::size_t i, Channel c, double s) const {
   const auto& v = v_[index(c)];
   const auto& m = m_[index(c)];
   const double h = s_[i + 1] - s_[i];
@@ -120,8 +130,7 @@ double Irregularity::value(Channel c, double s) const {
          (-2 * t3 + 3 * t2) * v[i + 1] + (t3 - t2) * h * m[i + 1];
 }
 
-double Irregularity::slope(Channel c, double s) const {
-  const std::size_t i = interval(s);
+double Irregularity::slope_in(std::size_t i, Channel c, double s) const {
   const auto& v = v_[index(c)];
   const auto& m = m_[index(c)];
   const double h = s_[i + 1] - s_[i];
@@ -131,8 +140,7 @@ double Irregularity::slope(Channel c, double s) const {
          (3 * t2 - 2 * t) * m[i + 1];
 }
 
-double Irregularity::curvature(Channel c, double s) const {
-  const std::size_t i = interval(s);
+double Irregularity::curvature_in(std::size_t i, Channel c, double s) const {
   const auto& v = v_[index(c)];
   const auto& m = m_[index(c)];
   const double h = s_[i + 1] - s_[i];

@@ -44,6 +44,14 @@ class Irregularity {
   /// Interpolated second derivative d²/ds² at s [1/m] or [rad/m²]; continuous; throws
   /// std::out_of_range outside.
   double curvature(Channel c, double s) const;
+  /// Value [m] or [rad], d/ds and d²/ds² of one channel at one s.
+  struct ChannelSample {
+    double value = 0.0, slope = 0.0, curvature = 0.0;
+  };
+  /// All channels at s [m] (index as track::index), the same numbers as value, slope and
+  /// curvature but with one interval search instead of one per call (the vehicle asks
+  /// for ten per wheelset per evaluation); throws std::out_of_range outside.
+  std::array<ChannelSample, channel_count> at(double s) const;
   /// Per-rail irregularities at s [m].
   RailIrregularity rails(double s) const;
   /// Per-rail derivatives d/ds at s [m/m].
@@ -51,6 +59,9 @@ class Irregularity {
 
  private:
   std::size_t interval(double s) const;
+  double value_in(std::size_t i, Channel c, double s) const;  // s in [s_i, s_i+1]
+  double slope_in(std::size_t i, Channel c, double s) const;
+  double curvature_in(std::size_t i, Channel c, double s) const;
 
   std::vector<double> s_;
   std::array<std::vector<double>, channel_count> v_;

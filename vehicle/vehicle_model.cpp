@@ -198,18 +198,21 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
       double ya = 0.0, ya_s = 0.0, ya_ss = 0.0, za = 0.0, za_s = 0.0, za_ss = 0.0;
       double ra = 0.0, ra_s = 0.0, ra_ss = 0.0, gauge = 0.0;
       if (track_.irregularity) {
-        const track::Irregularity& irr = *track_.irregularity;
         using track::Channel;
-        ya = irr.value(Channel::alignment, s_w);
-        ya_s = irr.slope(Channel::alignment, s_w);
-        ya_ss = irr.curvature(Channel::alignment, s_w);
-        za = irr.value(Channel::vertical, s_w);
-        za_s = irr.slope(Channel::vertical, s_w);
-        za_ss = irr.curvature(Channel::vertical, s_w);
-        ra = irr.value(Channel::cross_level, s_w);
-        ra_s = irr.slope(Channel::cross_level, s_w);
-        ra_ss = irr.curvature(Channel::cross_level, s_w);
-        gauge = irr.value(Channel::gauge, s_w);
+        const auto irr = track_.irregularity->at(s_w);
+        const auto& a = irr[track::index(Channel::alignment)];
+        const auto& zv = irr[track::index(Channel::vertical)];
+        const auto& cl = irr[track::index(Channel::cross_level)];
+        ya = a.value;
+        ya_s = a.slope;
+        ya_ss = a.curvature;
+        za = zv.value;
+        za_s = zv.slope;
+        za_ss = zv.curvature;
+        ra = cl.value;
+        ra_s = cl.slope;
+        ra_ss = cl.curvature;
+        gauge = irr[track::index(Channel::gauge)].value;
       }
       if (track_.layout) ra += track_.layout->at(s_w).cant - cant;  // local cant relative to T's banking
       ya += 0.5 * kappa * x_w * x_w;  // centreline under the wheelset, constant-curvature chord offset

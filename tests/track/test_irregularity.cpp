@@ -60,6 +60,24 @@ TEST(Irregularity, SplineExactForCubicsAndTwiceContinuous) {
   }
 }
 
+// at(s) is the one-search form the vehicle uses: the same numbers as value, slope and
+// curvature for every channel, on the samples (interval bounds) and between them, the
+// cubic reproduced through it too; outside the track it throws like them.
+TEST(Irregularity, AtGivesEveryChannelAsTheSingleCalls) {
+  const Irregularity irr = quadratic_track();
+  for (double x : {0.0, 0.3, 0.31, 0.5, 1.15, 1.2, 2.0, 2.69, 2.7}) {
+    const auto all = irr.at(x);
+    for (const Channel c : all_channels) {
+      EXPECT_EQ(all[index(c)].value, irr.value(c, x)) << channel_name(c) << " at " << x;
+      EXPECT_EQ(all[index(c)].slope, irr.slope(c, x)) << channel_name(c) << " at " << x;
+      EXPECT_EQ(all[index(c)].curvature, irr.curvature(c, x)) << channel_name(c) << " at " << x;
+    }
+    EXPECT_NEAR(all[index(Channel::alignment)].curvature, 2e-3, 1e-14) << x;  // d²/ds² of 1e-3 (s² − 2 s)
+  }
+  EXPECT_THROW(static_cast<void>(irr.at(-0.01)), std::out_of_range);
+  EXPECT_THROW(static_cast<void>(irr.at(2.71)), std::out_of_range);
+}
+
 TEST(Irregularity, PerRailFromChannels) {
   const Irregularity irr = quadratic_track();
   const double x = 1.0;
