@@ -17,5 +17,6 @@ floor_points:                 # carbody floor, 1.2 m above the rail (verify the 
   - {name: floor_centre, body: carbody, position: [0 m, 0 m, 1.2 m]}
   - {name: floor_above_bogie2, body: carbody, position: [-8.75 m, 0 m, 1.2 m]}
 solver:
+  method: adams               # no stiff mode with Maxwell dampers: no Jacobian (bench/vehicle_bench.cpp)
   relative_tolerance: 1e-5
   absolute_tolerance_factor: 1
