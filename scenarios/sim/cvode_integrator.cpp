@@ -212,6 +212,10 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
     if (!s.solver) throw std::runtime_error("SUNLinSol_KLU failed");
     s.check(CVodeSetLinearSolver(s.mem, s.solver, s.jac), "CVodeSetLinearSolver");
     s.check(CVodeSetJacFn(s.mem, &Impl::jacobian), "CVodeSetJacFn");
+    // A new Jacobian every 200 steps at most, not CVODE's 51: on hs_emu most Jacobians were
+    // that periodic refresh (the Newton iteration fails and asks for one when it is stale);
+    // hydraulic 2 103 -> 1 258 Jacobians, -10 % wall, gate unchanged (bench/vehicle_bench).
+    s.check(CVodeSetJacEvalFrequency(s.mem, 200), "CVodeSetJacEvalFrequency");
   }
   s.check(CVodeSetMaxNumSteps(s.mem, options.max_steps_per_output), "CVodeSetMaxNumSteps");
   s.check(CVodeSetMaxOrd(s.mem, options.max_order), "CVodeSetMaxOrd");
