@@ -5,10 +5,13 @@
 # eigen kind's bisection) beside it, with the limit cycles, damper forces and
 # strokes, and the EN 14363:2016 margins of the ramp run.
 #
-# Full resolution (not run in CI: hours with the hydraulic dampers at today's
-# integration speed): a slow ramp (0.1 m/s^2, as spec 5 asks of the ramp
-# method), the bifurcation diagram every 25 km/h from 250 to 500 km/h with
-# 10 s settling, and the linear scan in 50 km/h steps to 0.5 km/h.
+# Full resolution (not run in CI: about 5 min on one core): a slow ramp
+# (0.1 m/s^2, as spec 5 asks of the ramp method), the bifurcation diagram every
+# 25 km/h from 250 to 500 km/h with 10 s settling, and the linear scan in
+# 50 km/h steps to 0.5 km/h. The literature Maxwell (../dampers/maxwell_typical.yaml,
+# a much weaker damper, spec 2) is not in the list: its linear critical speed is
+# 472 km/h, and started at 500 km/h with 3 mm its wheelsets hunt into flange
+# contact and lift a wheel within 1 s (outside the kinematic contact model).
 #
 # Wheel/rail: the spec's hs_emu pairing (S1002 on 60E1 1:40, back-to-back
 # 1353 mm) has tan(gamma_e) 0.015-0.018 up to 3 mm and no linear critical
@@ -20,9 +23,7 @@ description: hs_emu hydraulic vs Maxwell yaw dampers, full resolution (not run i
 vehicle: ../vehicles/hs_emu.yaml
 vehicle_overrides:
   wheel_rail.back_to_back: 1360 mm
-variants: hydraulic maxwell_equivalent maxwell_fitted maxwell_typical
-added_variants:                  # the literature Maxwell (a much weaker damper, spec 2)
-  maxwell_typical: ../dampers/maxwell_typical.yaml
+variants: hydraulic maxwell_equivalent maxwell_fitted
 linear:
   yaw_damper_linearization: equivalent
   equivalent_amplitude: 1 mm

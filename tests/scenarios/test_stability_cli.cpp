@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "scenarios/kinds/comparison/hunting_comparison_report.hpp"
@@ -108,6 +109,26 @@ TEST_F(HuntingCli, ComparisonRunsAndItsSummaryHasExactlyTheKeys) {
   EXPECT_EQ(test::string_attribute(h5, "scenario_kind"), "comparison");
   EXPECT_GT(H5Lexists(h5, "variants", H5P_DEFAULT), 0);
   H5Fclose(h5);
+}
+
+// The printed report shows the summary's SI values in the units it names: the critical
+// speed in km/h, the EN 14363 sliding rms of sum Y in kN (same run, text and JSON).
+TEST_F(HuntingCli, TheTextReportShowsTheSummaryInKmhAndKn) {
+  const fs::path file = yaml("st_text.yaml", kStability);
+  // maxwell_equivalent: its ramp from 450 km/h detects a critical speed (443.7 km/h).
+  const std::string run = "run " + file.string() + " --set yaw_damper=maxwell_equivalent";
+  const auto json_run = test::run_cli(run + " --json -o " + (dir_ / "a.h5").string(), dir_);
+  const auto text_run = test::run_cli(run + " -o " + (dir_ / "b.h5").string(), dir_);
+  ASSERT_EQ(json_run.exit_code, 0) << json_run.err;
+  ASSERT_EQ(text_run.exit_code, 0) << text_run.err;
+  const nlohmann::json summary = nlohmann::json::parse(json_run.out).at("summary");
+  ASSERT_TRUE(summary["nonlinear_critical_speed"].is_number()) << "the ramp must find a critical speed";
+  const double speed = summary["nonlinear_critical_speed"].get<double>();  // [m/s]
+  const std::string speed_text = fmt::format("nonlinear critical speed {:.1f} km/h", speed * 3.6);
+  EXPECT_NE(text_run.out.find(speed_text), std::string::npos) << speed_text << "\n" << text_run.out;
+  const double sum_y = summary["en14363.ws2.sum_y_rms_max"].get<double>();  // [N]
+  const std::string sum_y_text = fmt::format("sum Y {:7.2f} / ", sum_y * 1e-3);
+  EXPECT_NE(text_run.out.find(sum_y_text), std::string::npos) << sum_y_text << "\n" << text_run.out;
 }
 
 TEST_F(HuntingCli, NegativeDecelerationExits2WithoutAFile) {

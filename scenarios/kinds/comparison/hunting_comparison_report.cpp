@@ -56,7 +56,7 @@ std::string format_hunting_comparison(const HuntingComparisonScenario& sc, const
     const auto [sy, acc] = min_margins(v);
     out += fmt::format("{:<20} {} {} {} {} {} {} {} {} {} {}\n", v.name,
                        cell(d && d->speed ? *d->speed * 3.6 : kNaN, 9, 1),
-                       cell(v.linear && v.linear->critical_speed ? *v.linear->critical_speed : kNaN, 9, 1),
+                       cell(v.linear && v.linear->critical_speed ? *v.linear->critical_speed * 3.6 : kNaN, 9, 1),
                        cell(d && d->speed ? d->hunting_frequency : kNaN, 8, 2),
                        cell(v.linear && v.linear->hunting_frequency > 0 ? v.linear->hunting_frequency : kNaN, 8, 2),
                        cell(p ? p->max_amplitude * 1e3 : kNaN, 9, 3), cell(p ? p->damper_force_peak * 1e-3 : kNaN, 8, 2),

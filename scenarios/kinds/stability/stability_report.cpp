@@ -35,7 +35,7 @@ std::string format_study(const StudySettings& settings, const StudyResult& resul
                        result.ramp->run.time.empty() ? 0.0 : result.ramp->run.time.back(), result.ramp->wall_time);
     if (d.speed)
       out += fmt::format("{}  nonlinear critical speed {:.1f} km/h (t = {:.2f} s), hunting {:.2f} Hz\n", indent,
-                         *d.speed, *d.time, d.hunting_frequency);
+                         *d.speed * 3.6, *d.time, d.hunting_frequency);
     else
       out += fmt::format("{}  no critical speed: {}\n", indent, d.note);
     if (result.ramp->en14363)

@@ -36,8 +36,8 @@ std::string format_run_stability(const RunStability& r, const std::string& inden
                                 indent, r.static_axle_load * 1e-3, r.evaluated_from);
   for (const WheelsetStability& w : r.wheelsets) {
     out += fmt::format("{}  {:<6} sum Y {:7.2f} / {:5.2f} kN ({:.2f} Hz) {} {:+7.2f} kN", indent, w.wheelset,
-                       w.sum_y.max_rms, w.sum_y.limit * 1e-3, w.sum_y.f0, w.sum_y.pass ? "pass" : "FAIL",
-                       w.sum_y.margin);
+                       w.sum_y.max_rms * 1e-3, w.sum_y.limit * 1e-3, w.sum_y.f0, w.sum_y.pass ? "pass" : "FAIL",
+                       w.sum_y.margin * 1e-3);
     if (w.acceleration)
       out += fmt::format(";  {} y'' {:6.3f} / {:4.2f} m/s^2 {} {:+6.3f}", w.frame, w.acceleration->max_rms,
                          w.acceleration->limit, w.acceleration->pass ? "pass" : "FAIL", w.acceleration->margin);
