@@ -125,24 +125,18 @@ LayoutPoint Layout::evaluate(std::size_t i, double u, bool with_position) const 
   return p;
 }
 
-LayoutPoint Layout::at(double s) const {
+LayoutPoint Layout::evaluate_at(double s, bool with_position) const {
   if (!(s >= 0.0 && s <= length())) {
     std::ostringstream msg;
     msg << "layout: s: expected 0 <= s <= " << length() << " m, got " << s;
     throw std::out_of_range(msg.str());
   }
   const std::size_t i = segment_index(s);
-  return evaluate(i, s - start_[i].s, true);
+  return evaluate(i, s - start_[i].s, with_position);
 }
 
-LayoutPoint Layout::alignment_at(double s) const {
-  if (!(s >= 0.0 && s <= length())) {
-    std::ostringstream msg;
-    msg << "layout: s: expected 0 <= s <= " << length() << " m, got " << s;
-    throw std::out_of_range(msg.str());
-  }
-  const std::size_t i = segment_index(s);
-  return evaluate(i, s - start_[i].s, false);
-}
+LayoutPoint Layout::at(double s) const { return evaluate_at(s, true); }
+
+LayoutPoint Layout::alignment_at(double s) const { return evaluate_at(s, false); }
 
 }  // namespace raildyn::track

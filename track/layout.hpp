@@ -65,6 +65,7 @@ class Layout {
  private:
   std::size_t segment_index(double s) const;
   LayoutPoint evaluate(std::size_t i, double u, bool with_position) const;
+  LayoutPoint evaluate_at(double s, bool with_position) const;  // range-checked s
 
   std::vector<Segment> segments_;
   std::vector<LayoutPoint> start_;  // state at the start of each segment, plus the end
