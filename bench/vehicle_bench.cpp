@@ -38,7 +38,24 @@ std::vector<std::pair<std::string, double>> gate_values(const time_domain::TimeD
 
 }  // namespace
 
-int main() {
+// Arguments: the variants to run (default all three); `--no-reference` skips the rtol-1e-8
+// runs and the gate, for profiling only (`perf record bench/vehicle_bench hydraulic --no-reference`).
+int main(int argc, char** argv) {
+  std::vector<std::string> variants;
+  bool reference = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--no-reference")
+      reference = false;
+    else if (a == "hydraulic" || a == "maxwell_equivalent" || a == "maxwell_fitted")
+      variants.push_back(a);
+    else {
+      std::fprintf(stderr, "vehicle_bench: unknown argument '%s' (expected hydraulic, maxwell_equivalent, "
+                   "maxwell_fitted or --no-reference)\n", a.c_str());
+      return 2;
+    }
+  }
+  if (variants.empty()) variants = {"hydraulic", "maxwell_equivalent", "maxwell_fitted"};
   const double V = 300.0 / 3.6, duration = 20.0;
   track::GenerationOptions g;
   g.length = 2200.0;
@@ -47,7 +64,7 @@ int main() {
       std::make_shared<const track::Irregularity>(track::generate(track::Psd::named("erri_low"), g).irregularity);
   bool ok = true;
   double hydraulic_cost = 0.0, maxwell_cost = 0.0;
-  for (const std::string variant : {"hydraulic", "maxwell_equivalent", "maxwell_fitted"}) {
+  for (const std::string& variant : variants) {
     time_domain::TimeDomainScenario s;
     s.vehicle = input::load_vehicle_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/vehicles/hs_emu.yaml",
                                          {{"yaw_damper", variant}});
@@ -58,7 +75,7 @@ int main() {
     s.duration = duration;
     s.sample_rate = 200.0;
     std::vector<std::pair<std::string, double>> values[2];
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < (reference ? 2 : 1); ++k) {
       s.solver.relative_tolerance = k == 0 ? 1e-5 : 1e-8;
       // The Maxwell variants have no stiff mode at 300 km/h (fastest eigenvalues -19 ± 261i
       // and -2 ± 182i 1/s, the bogies' longitudinal modes on the primary and series springs,
@@ -82,6 +99,7 @@ int main() {
           r.stats.nonlinear_convergence_failures);
       if (k == 0) (variant == "hydraulic" ? hydraulic_cost : maxwell_cost) = r.wall_time;
     }
+    if (!reference) continue;
     double worst = 0.0;
     for (std::size_t i = 0; i < values[0].size(); ++i)
       worst = std::max(worst, std::abs(values[0][i].second / values[1][i].second - 1.0));
@@ -89,6 +107,7 @@ int main() {
                 100 * worst);
     ok = ok && worst <= 0.01;
   }
-  std::printf("hydraulic / maxwell_fitted wall-time ratio at rtol 1e-5: %.2f\n", hydraulic_cost / maxwell_cost);
+  if (hydraulic_cost > 0.0 && maxwell_cost > 0.0)
+    std::printf("hydraulic / maxwell_fitted wall-time ratio at rtol 1e-5: %.2f\n", hydraulic_cost / maxwell_cost);
   return ok ? 0 : 1;
 }
