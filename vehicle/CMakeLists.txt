@@ -8,6 +8,7 @@ add_library(raildyn_vehicle
   force_elements/yaw_damper.cpp
   force_elements/make_element.cpp
   contact_tables.cpp
+  contact_table_cache.cpp
   spline_slopes.cpp
   wheelset_contact.cpp
   vehicle_model.cpp

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "vehicle/contact_table_cache.hpp"
+
 namespace raildyn::vehicle {
 
 namespace {
@@ -50,7 +52,7 @@ VehicleModel::VehicleModel(const VehicleParams& params, TrackInput track)
   bool any_wheelset = false;
   for (const BodyParams& p : params_.bodies) any_wheelset = any_wheelset || p.kind == BodyKind::wheelset;
   if (any_wheelset) {
-    tables_ = std::make_unique<ContactTables>(params_.wheel_rail, opt.roll_in_rolling_radius, opt.gauge_tables);
+    tables_ = shared_contact_tables(params_.wheel_rail, opt.roll_in_rolling_radius, opt.gauge_tables);
     if (track_.irregularity && opt.gauge_tables) {
       for (double v : track_.irregularity->samples(track::Channel::gauge))
         if (v < tables_->gauge_min() || v > tables_->gauge_max())

@@ -143,7 +143,7 @@ class VehicleModel {
 
   VehicleParams params_;
   TrackInput track_;
-  std::unique_ptr<ContactTables> tables_;
+  std::shared_ptr<const ContactTables> tables_;  // shared by every model of the same pairing (contact_table_cache.hpp)
   std::unique_ptr<wheelrail::CreepLaw> creep_law_;
   std::vector<std::array<int, kDofCount>> q_index_;  // per body, -1 if held
   std::vector<StateBlock> body_blocks_, element_blocks_;
