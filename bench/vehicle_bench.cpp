@@ -92,11 +92,11 @@ int main(int argc, char** argv) {
       values[k] = gate_values(r);
       std::printf(
           "%-19s %s rtol %.0e: %7.2f simulated s per wall s (%.3f s wall), %ld steps, %ld RHS, %ld Jacobians, "
-          "%ld error-test and %ld convergence failures\n",
+          "%ld error-test and %ld convergence failures, %ld iterations, %ld linear setups\n",
           variant.c_str(), s.solver.method == sim::IntegrationMethod::adams ? "adams" : "bdf  ",
           s.solver.relative_tolerance, duration / r.wall_time, r.wall_time, r.stats.steps,
           r.stats.rhs_evaluations, r.stats.jacobian_evaluations, r.stats.error_test_failures,
-          r.stats.nonlinear_convergence_failures);
+          r.stats.nonlinear_convergence_failures, r.stats.nonlinear_iterations, r.stats.linear_setups);
       if (k == 0) (variant == "hydraulic" ? hydraulic_cost : maxwell_cost) = r.wall_time;
     }
     if (!reference) continue;

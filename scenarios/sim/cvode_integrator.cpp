@@ -27,6 +27,8 @@ IntegratorStats& IntegratorStats::operator+=(const IntegratorStats& other) {
   jacobian_evaluations += other.jacobian_evaluations;
   error_test_failures += other.error_test_failures;
   nonlinear_convergence_failures += other.nonlinear_convergence_failures;
+  nonlinear_iterations += other.nonlinear_iterations;
+  linear_setups += other.linear_setups;
   return *this;
 }
 
@@ -142,6 +144,8 @@ struct CvodeIntegrator::Impl {
     }
     CVodeGetNumErrTestFails(mem, &s.error_test_failures);
     CVodeGetNumNonlinSolvConvFails(mem, &s.nonlinear_convergence_failures);
+    CVodeGetNumNonlinSolvIters(mem, &s.nonlinear_iterations);
+    if (solver) CVodeGetNumLinSolvSetups(mem, &s.linear_setups);
     return s;
   }
 

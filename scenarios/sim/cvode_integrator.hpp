@@ -44,6 +44,8 @@ struct IntegratorStats {
   long jacobian_evaluations = 0;
   long error_test_failures = 0;
   long nonlinear_convergence_failures = 0;
+  long nonlinear_iterations = 0;     ///< Newton or fixed-point iterations
+  long linear_setups = 0;            ///< iteration matrices I − γJ formed and factorized (BDF)
   IntegratorStats& operator+=(const IntegratorStats& other);
 };
 
