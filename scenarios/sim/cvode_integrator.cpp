@@ -51,6 +51,12 @@ struct CvodeIntegrator::Impl {
   // Sparse path (the system gave a pattern): grouped differences into a KLU matrix.
   std::optional<GroupedDifferenceJacobian> grouped;
   std::vector<double> increments;  // difference step per column [unit of y_j]
+  // Full Jacobians are taken at most every kFullJacobianSteps steps; a request in
+  // between (CVODE asks after a failed Newton iteration) refreshes only the columns
+  // of the system's fast states, unless it repeats at the same step.
+  static constexpr long kFullJacobianSteps = 500;
+  long last_full_step = 0, last_request_step = 0;
+  bool have_full = false;
   long jacobian_rhs = 0;           // rhs calls of the grouped Jacobian since the last (re)initialization
   IntegratorStats previous;       // counters of earlier (re)initializations
   std::string last_cvode_message;  // captured instead of printed to stderr
@@ -86,7 +92,15 @@ struct CvodeIntegrator::Impl {
     }
   }
 
-  // ∂f/∂y over the pattern. The difference steps are CVODE's own (cvLsDenseDQJac,
+  // ∂f/∂y over the pattern, in full or, between full ones, only the fast states'
+  // columns (kFullJacobianSteps above). Why: on hs_emu with hydraulic dampers
+  // 1 140 of 1 258 Jacobians came after failed Newton iterations, nearly all when a
+  // damper's check valve or friction switched; the bodies' columns had hardly
+  // changed (the iteration matrix I − γJ sees them through γ² k/m ~ 1e-4). Refreshing
+  // the 16 damper-state columns (16 right-hand sides, not 52) took the run from
+  // 182 712 to about 147 000 RHS with the same steps and failures (bench/vehicle_bench).
+  // It changes only how fast Newton converges, not what it converges to.
+  // The difference steps are CVODE's own (cvLsDenseDQJac,
   // cvLsBandDQJac): h_j = max(sqrt(ε)|y_j|, h_min/w_j) with w the error weights and
   // h_min = 1000 |h| ε n ‖f‖_w, so the sparse and the dense path perturb alike.
   static int jacobian(sun_real t, N_Vector y_vec, N_Vector f_vec, SUNMatrix jac_matrix, void* user_data,
@@ -111,8 +125,19 @@ struct CvodeIntegrator::Impl {
     for (std::size_t j = 0; j <= n; ++j) column_start[j] = static_cast<sunindextype>(p.column_start[j]);
     for (std::size_t k = 0; k < p.nonzeros(); ++k) rows[k] = static_cast<sunindextype>(p.rows[k]);
     try {
-      self->jacobian_rhs += static_cast<long>(self->grouped->group_count());
-      const RhsStatus status = self->grouped->evaluate(
+      long step = 0;
+      CVodeGetNumSteps(self->mem, &step);
+      const bool refresh = self->have_full && self->grouped->refresh_group_count() > 0 &&
+                           step - self->last_full_step < kFullJacobianSteps && step != self->last_request_step;
+      self->last_request_step = step;
+      if (!refresh) {
+        self->last_full_step = step;
+        self->have_full = true;
+      }
+      self->jacobian_rhs +=
+          static_cast<long>(refresh ? self->grouped->refresh_group_count() : self->grouped->group_count());
+      const auto fn = refresh ? &GroupedDifferenceJacobian::refresh : &GroupedDifferenceJacobian::evaluate;
+      const RhsStatus status = ((*self->grouped).*fn)(
           self->system, t, std::span<const double>(y, n), std::span<const double>(N_VGetArrayPointer(f_vec), n),
           self->increments, std::span<double>(SUNSparseMatrix_Data(jac_matrix), p.nonzeros()));
       return status == RhsStatus::ok ? 0 : 1;
@@ -211,6 +236,7 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
   } else {
     s.grouped.emplace(make_sparsity_pattern(s.n, entries));
     s.increments.resize(s.n);
+    s.grouped->set_refresh_columns(system.fast_states());
     s.jac = SUNSparseMatrix(n, n, static_cast<sunindextype>(s.grouped->pattern().nonzeros()), CSC_MAT, s.ctx);
     s.solver = SUNLinSol_KLU(s.y, s.jac, s.ctx);
     if (!s.solver) throw std::runtime_error("SUNLinSol_KLU failed");
@@ -235,6 +261,7 @@ void CvodeIntegrator::reinitialize(double t, std::span<const double> y) {
   Impl& s = *impl_;
   s.previous += s.current();
   s.jacobian_rhs = 0;
+  s.have_full = false;  // the step count restarts, and the state may have jumped
   std::copy(y.begin(), y.end(), N_VGetArrayPointer(s.y));
   s.check(CVodeReInit(s.mem, t, s.y), "CVodeReInit");
   t_ = t;

@@ -27,9 +27,21 @@ class GroupedDifferenceJacobian {
   RhsStatus evaluate(const OdeSystem& system, double t, std::span<const double> y, std::span<const double> f0,
                      std::span<const double> increments, std::span<double> values);
 
+  /// The columns refresh() recomputes, grouped among themselves.
+  void set_refresh_columns(const std::vector<std::size_t>& columns);
+  std::size_t refresh_group_count() const { return refresh_groups_.size(); }
+  /// As evaluate() for the refresh columns only; the other columns keep the
+  /// values of the last evaluate() (values gets them all).
+  RhsStatus refresh(const OdeSystem& system, double t, std::span<const double> y, std::span<const double> f0,
+                    std::span<const double> increments, std::span<double> values);
+
  private:
   SparsityPattern pattern_;
+  RhsStatus evaluate_groups(const std::vector<std::vector<std::size_t>>& groups, const OdeSystem& system, double t,
+                            std::span<const double> y, std::span<const double> f0, std::span<const double> increments);
   std::vector<std::vector<std::size_t>> group_columns_;  // columns of each group
+  std::vector<std::vector<std::size_t>> refresh_groups_;  // the refresh columns, grouped
+  std::vector<double> last_values_;                       // as pattern().rows
   std::vector<double> y_perturbed_, f_perturbed_;         // scratch [unit of y], [unit of f]
 };
 

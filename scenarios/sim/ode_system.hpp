@@ -31,6 +31,10 @@ class OdeSystem {
   /// Structural nonzeros (row i, column j) of ∂f_i/∂y_j, the same at every (t, y).
   /// Empty (the default): unknown, and the integrator uses a dense Jacobian.
   virtual std::vector<std::pair<std::size_t, std::size_t>> jacobian_pattern() const { return {}; }
+  /// States whose Jacobian columns change fast (switching valves, friction): after
+  /// a failed Newton iteration the sparse path refreshes only their columns, the
+  /// others every few hundred steps. Empty (the default): every refresh is full.
+  virtual std::vector<std::size_t> fast_states() const { return {}; }
 };
 
 }  // namespace raildyn::sim

@@ -30,12 +30,17 @@ SparsityPattern make_sparsity_pattern(std::size_t n, const std::vector<std::pair
 }
 
 ColumnGroups group_columns(const SparsityPattern& p) {
+  std::vector<std::size_t> all(p.size);
+  std::iota(all.begin(), all.end(), 0);
+  return group_columns(p, all);
+}
+
+ColumnGroups group_columns(const SparsityPattern& p, const std::vector<std::size_t>& columns) {
   const std::size_t n = p.size;
   std::vector<std::vector<std::size_t>> columns_of_row(n);
-  for (std::size_t j = 0; j < n; ++j)
+  for (std::size_t j : columns)
     for (std::size_t k = p.column_start[j]; k < p.column_start[j + 1]; ++k) columns_of_row[p.rows[k]].push_back(j);
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
+  std::vector<std::size_t> order = columns;
   const auto count = [&](std::size_t j) { return p.column_start[j + 1] - p.column_start[j]; };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return count(a) > count(b); });
 

@@ -33,4 +33,8 @@ struct ColumnGroups {
 /// At least the largest number of nonzeros in a row.
 ColumnGroups group_columns(const SparsityPattern& pattern);
 
+/// The same for a subset of the columns (group_of is meaningful for those only):
+/// two of them conflict when they share a row of the whole pattern.
+ColumnGroups group_columns(const SparsityPattern& pattern, const std::vector<std::size_t>& columns);
+
 }  // namespace raildyn::sim

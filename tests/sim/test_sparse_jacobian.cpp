@@ -115,6 +115,55 @@ TEST(SparsityPattern, GroupsShareNoRowAndNeedAtLeastTheDensestRow) {
     }
 }
 
+TEST(SparsityPattern, ASubsetIsGroupedAmongItselfOnly) {
+  // Tridiagonal 7 x 7, columns {0, 1, 4}: 0 and 1 share rows 0 and 1; 4 shares none
+  // with either, so two groups, and column 4 joins one of them.
+  std::vector<std::pair<std::size_t, std::size_t>> entries;
+  for (std::size_t i = 0; i + 1 < 7; ++i) entries.insert(entries.end(), {{i, i + 1}, {i + 1, i}});
+  const sim::SparsityPattern p = sim::make_sparsity_pattern(7, entries);
+  const sim::ColumnGroups g = sim::group_columns(p, {0, 1, 4});
+  EXPECT_EQ(g.count, 2u);
+  EXPECT_NE(g.group_of[0], g.group_of[1]);
+  EXPECT_LT(g.group_of[4], 2u);
+}
+
+TEST_P(SparseJacobian, ARefreshRecomputesTheFastStatesColumnsAndKeepsTheOthers) {
+  const vehicle::VehicleModel model(hs_emu(GetParam()));
+  const vehicle_run::VehicleSystem system(model, {kSpeed, 0.0, 0.0});
+  const sim::SparsityPattern pattern = sim::make_sparsity_pattern(model.size(), system.jacobian_pattern());
+  const std::size_t n = model.size();
+  const std::vector<double> y0 = perturbed_state(model, system);
+  std::vector<double> y1 = y0;  // every state moved once more by a third of its typical magnitude
+  for (std::size_t i = 0; i < n; ++i) y1[i] += 0.3 * model.state_info(i).typical_magnitude;
+  std::vector<double> h(n), f0(n), f1(n);
+  for (std::size_t j = 0; j < n; ++j) h[j] = 1e-6 * model.state_info(j).typical_magnitude;
+  ASSERT_EQ(system.rhs(0.0, y0, f0), sim::RhsStatus::ok);
+  ASSERT_EQ(system.rhs(0.0, y1, f1), sim::RhsStatus::ok);
+
+  std::vector<double> at0(pattern.nonzeros()), at1(pattern.nonzeros()), refreshed(pattern.nonzeros());
+  sim::GroupedDifferenceJacobian full(pattern);
+  ASSERT_EQ(full.evaluate(system, 0.0, y0, f0, h, at0), sim::RhsStatus::ok);
+  ASSERT_EQ(full.evaluate(system, 0.0, y1, f1, h, at1), sim::RhsStatus::ok);
+  sim::GroupedDifferenceJacobian partial(pattern);
+  const std::vector<std::size_t> fast = system.fast_states();
+  ASSERT_EQ(fast.size(), n - model.z_offset());  // the yaw dampers' states
+  partial.set_refresh_columns(fast);
+  EXPECT_EQ(partial.refresh_group_count(), fast.size());  // the carbody rows see every damper state
+  ASSERT_EQ(partial.evaluate(system, 0.0, y0, f0, h, refreshed), sim::RhsStatus::ok);
+  ASSERT_EQ(partial.refresh(system, 0.0, y1, f1, h, refreshed), sim::RhsStatus::ok);
+  std::size_t changed = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const bool is_fast = j >= model.z_offset();
+    for (std::size_t k = pattern.column_start[j]; k < pattern.column_start[j + 1]; ++k) {
+      // The same quotients as a full evaluation, exactly: at y1 for the fast columns, at y0 for the rest.
+      EXPECT_EQ(refreshed[k], is_fast ? at1[k] : at0[k]) << model.state_name(pattern.rows[k]) << " / "
+                                                         << model.state_name(j);
+      changed += at0[k] != at1[k];
+    }
+  }
+  EXPECT_GT(changed, 0u);  // y0 and y1 really give different Jacobians
+}
+
 TEST_P(SparseJacobian, GroupedDifferencesEqualDenseDifferencesOnHsEmu) {
   const vehicle::VehicleModel model(hs_emu(GetParam()));
   const vehicle_run::VehicleSystem system(model, {kSpeed, 0.0, 0.0});

@@ -36,6 +36,12 @@ class VehicleSystem final : public sim::OdeSystem {
   std::vector<std::pair<std::size_t, std::size_t>> jacobian_pattern() const override {
     return model_.jacobian_pattern();
   }
+  /// The force elements' own states (yaw-damper pressures, masses, joint states).
+  std::vector<std::size_t> fast_states() const override {
+    std::vector<std::size_t> states;
+    for (std::size_t i = model_.z_offset(); i < model_.size(); ++i) states.push_back(i);
+    return states;
+  }
   vehicle::Operating op(double t) const { return {t, profile_.position(t), profile_.speed(t)}; }
 
  private:
