@@ -9,29 +9,40 @@
 namespace raildyn::wheelrail {
 namespace {
 
-CreepForce kalker_linear(const CreepInput& in, const ElasticMaterial& mat) {
-  const KalkerCoefficients c = kalker_coefficients(in.a / in.b, mat.poisson_ratio);
-  const double g = mat.shear_modulus(), ab = in.a * in.b, sab = std::sqrt(ab);
-  return {-g * ab * c.c11 * in.longitudinal,
-          -g * ab * c.c22 * in.lateral - g * ab * sab * c.c23 * in.spin,
-          g * ab * sab * c.c23 * in.lateral - g * ab * ab * c.c33 * in.spin};
-}
+// Kalker's linear forces for one material: the table at its ν and its G, set up once.
+class KalkerLinear {
+ public:
+  explicit KalkerLinear(const ElasticMaterial& m) : table_(m.poisson_ratio), shear_modulus_(m.shear_modulus()) {}
+  KalkerCoefficients coefficients(double a_over_b) const { return table_.at(a_over_b); }
+  double shear_modulus() const { return shear_modulus_; }  ///< G [Pa]
+  CreepForce operator()(const CreepInput& in) const {
+    const KalkerCoefficients c = table_.at(in.a / in.b);
+    const double g = shear_modulus_, ab = in.a * in.b, sab = std::sqrt(ab);
+    return {-g * ab * c.c11 * in.longitudinal,
+            -g * ab * c.c22 * in.lateral - g * ab * sab * c.c23 * in.spin,
+            g * ab * sab * c.c23 * in.lateral - g * ab * ab * c.c33 * in.spin};
+  }
+
+ private:
+  KalkerTable table_;
+  double shear_modulus_;
+};
 
 class LinearKalker final : public CreepLaw {
  public:
-  explicit LinearKalker(const LinearKalkerParams& p) : p_(p) {}
-  CreepForce evaluate(const CreepInput& in) const override { return kalker_linear(in, p_.material); }
+  explicit LinearKalker(const LinearKalkerParams& p) : kalker_(p.material) {}
+  CreepForce evaluate(const CreepInput& in) const override { return kalker_(in); }
   std::string_view type() const override { return LinearKalkerParams::type; }
 
  private:
-  LinearKalkerParams p_;
+  KalkerLinear kalker_;
 };
 
 class ShenHedrickElkins final : public CreepLaw {
  public:
-  explicit ShenHedrickElkins(const ShenHedrickElkinsParams& p) : p_(p) {}
+  explicit ShenHedrickElkins(const ShenHedrickElkinsParams& p) : p_(p), kalker_(p.material) {}
   CreepForce evaluate(const CreepInput& in) const override {
-    CreepForce f = kalker_linear(in, p_.material);
+    CreepForce f = kalker_(in);
     const double limit = p_.friction * in.normal_load;
     const double resultant = std::hypot(f.fx, f.fy);
     if (!(resultant > 0.0)) return f;
@@ -44,11 +55,12 @@ class ShenHedrickElkins final : public CreepLaw {
 
  private:
   ShenHedrickElkinsParams p_;
+  KalkerLinear kalker_;
 };
 
 class Polach final : public CreepLaw {
  public:
-  explicit Polach(const PolachParams& p) : p_(p) {}
+  explicit Polach(const PolachParams& p) : p_(p), kalker_(p.material) {}
   CreepForce evaluate(const CreepInput& in) const override {
     const double sx = in.longitudinal, sy = in.lateral, psi = in.spin, a = in.a, b = in.b;
     const double q = in.normal_load;
@@ -58,8 +70,8 @@ class Polach final : public CreepLaw {
     const double sc = std::hypot(sx, syc);
     if (!(sc > 0.0) || !(q > 0.0)) return {};
     const double mu = p_.mu0 * ((1.0 - p_.mu_ratio) * std::exp(-p_.mu_decay * in.speed * sc) + p_.mu_ratio);
-    const KalkerCoefficients c = kalker_coefficients(a / b, p_.material.poisson_ratio);
-    const double g = p_.material.shear_modulus();
+    const KalkerCoefficients c = kalker_.coefficients(a / b);
+    const double g = kalker_.shear_modulus();
     const double s = std::hypot(sx, sy);
     const double cjj = (s > 0.0) ? std::hypot(c.c11 * sx / s, c.c22 * sy / s) : 0.0;
     // ε = (2/3) C π a² b s / (Q μ), C = 3 G c_jj / (8 a)  ->  π G a b c_jj s / (4 Q μ).
@@ -83,6 +95,7 @@ class Polach final : public CreepLaw {
 
  private:
   PolachParams p_;
+  KalkerLinear kalker_;
 };
 
 void check_material(const ElasticMaterial& m) {

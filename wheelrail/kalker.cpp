@@ -58,27 +58,41 @@ double in_nu(const std::array<double, 3>& c, double nu) {
   return c[j] + t * (c[j + 1] - c[j]);
 }
 
+[[noreturn]] void out_of_table(double a_over_b, double nu) {
+  std::ostringstream o;
+  o << "Kalker coefficients: expected 0.1 <= a/b <= 10 and 0 <= nu <= 0.5 (the table's range), got a/b = "
+    << a_over_b << ", nu = " << nu;
+  throw std::out_of_range(o.str());
+}
+
 }  // namespace
 
-KalkerCoefficients kalker_coefficients(double a_over_b, double nu) {
-  if (!(a_over_b >= 0.1 - 1e-12 && a_over_b <= 10.0 + 1e-9) || !(nu >= 0.0 && nu <= 0.5)) {
-    std::ostringstream o;
-    o << "Kalker coefficients: expected 0.1 <= a/b <= 10 and 0 <= nu <= 0.5 (the table's range), got a/b = "
-      << a_over_b << ", nu = " << nu;
-    throw std::out_of_range(o.str());
+KalkerTable::KalkerTable(double poisson_ratio) : poisson_ratio_(poisson_ratio) {
+  static_assert(kTable.size() == kRows);
+  if (!(poisson_ratio >= 0.0 && poisson_ratio <= 0.5)) out_of_table(1.0, poisson_ratio);
+  for (std::size_t i = 0; i < kRows; ++i) {
+    const Row& r = kTable[i];
+    rows_[i] = {in_nu(r.c11, poisson_ratio), in_nu(r.c22, poisson_ratio), in_nu(r.c23, poisson_ratio),
+                in_nu(r.c33, poisson_ratio)};
   }
+}
+
+KalkerCoefficients KalkerTable::at(double a_over_b) const {
+  if (!(a_over_b >= 0.1 - 1e-12 && a_over_b <= 10.0 + 1e-9)) out_of_table(a_over_b, poisson_ratio_);
   // Position in the 19 rows: rows 0..9 at a/b = 0.1..1, rows 9..18 at b/a = 1..0.1.
   const double x = (a_over_b <= 1.0) ? 10.0 * a_over_b - 1.0 : 9.0 + 10.0 * (1.0 - 1.0 / a_over_b);
   const double xc = std::min(std::max(x, 0.0), 18.0);
   const auto i = static_cast<std::size_t>(std::min(std::floor(xc), 17.0));
   const double t = xc - static_cast<double>(i);
-  const Row& r0 = kTable[i];
-  const Row& r1 = kTable[i + 1];
-  auto lerp = [&](const std::array<double, 3>& p, const std::array<double, 3>& q) {
-    const double a = in_nu(p, nu), b = in_nu(q, nu);
-    return a + t * (b - a);
-  };
+  const KalkerCoefficients& r0 = rows_[i];
+  const KalkerCoefficients& r1 = rows_[i + 1];
+  auto lerp = [t](double a, double b) { return a + t * (b - a); };
   return {lerp(r0.c11, r1.c11), lerp(r0.c22, r1.c22), lerp(r0.c23, r1.c23), lerp(r0.c33, r1.c33)};
+}
+
+KalkerCoefficients kalker_coefficients(double a_over_b, double nu) {
+  if (!(nu >= 0.0 && nu <= 0.5)) out_of_table(a_over_b, nu);
+  return KalkerTable(nu).at(a_over_b);
 }
 
 }  // namespace raildyn::wheelrail

@@ -87,3 +87,23 @@ TEST(Kalker, InterpolatesLinearly) {
   EXPECT_THROW(kalker_coefficients(0.05, 0.3), std::out_of_range);
   EXPECT_THROW(kalker_coefficients(1.0, 0.6), std::out_of_range);
 }
+
+// The table a creep law holds, interpolated in ν once, and the one-off kalker_coefficients
+// agree to the last bit over the whole range (the creep laws' forces did not change when
+// they moved to the table: bench/vehicle_bench's step and RHS counts stayed identical),
+// with the same range checks.
+TEST(Kalker, TableAtOneNuIsTheTwoWayInterpolation) {
+  for (const double nu : {0.0, 0.1, 0.25, 0.3, 0.5}) {
+    const KalkerTable table(nu);
+    for (double a_over_b = 0.1; a_over_b <= 10.0; a_over_b *= 1.037) {
+      const KalkerCoefficients t = table.at(a_over_b), k = kalker_coefficients(a_over_b, nu);
+      EXPECT_EQ(t.c11, k.c11) << a_over_b << " " << nu;
+      EXPECT_EQ(t.c22, k.c22) << a_over_b << " " << nu;
+      EXPECT_EQ(t.c23, k.c23) << a_over_b << " " << nu;
+      EXPECT_EQ(t.c33, k.c33) << a_over_b << " " << nu;
+    }
+  }
+  EXPECT_NEAR(KalkerTable(0.3).at(1.0).c11, 4.336, 1e-12);
+  EXPECT_THROW(KalkerTable(0.3).at(10.5), std::out_of_range);
+  EXPECT_THROW(KalkerTable(-0.1), std::out_of_range);
+}
