@@ -44,7 +44,9 @@ class ShenHedrickElkins final : public CreepLaw {
   CreepForce evaluate(const CreepInput& in) const override {
     CreepForce f = kalker_(in);
     const double limit = p_.friction * in.normal_load;
-    const double resultant = std::hypot(f.fx, f.fy);
+    // Not std::hypot: its overflow-safe scaling was 2 % of the instructions (4 % of the time) of
+    // a vehicle right-hand side, and creep forces (< 1e7 N) cannot overflow a square.
+    const double resultant = std::sqrt(f.fx * f.fx + f.fy * f.fy);
     if (!(resultant > 0.0)) return f;
     const double r = resultant / limit;
     const double saturated = (r <= 3.0) ? limit * (r - r * r / 3.0 + r * r * r / 27.0) : limit;
