@@ -1,6 +1,7 @@
 #include "vehicle/wheelset_contact.hpp"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -87,7 +88,7 @@ void wheelset_contact(const WheelsetContactSetup& setup, const WheelsetState& st
         cp.y = s.y;
         cp.z = st.axle_height + r.arm.z();
         cp.contact_angle = delta;
-        r.creepage = wheelrail::creepages(motion, cp, static_cast<wheelrail::Side>(w));
+        r.creepage = wheelrail::creepages(motion, cp, static_cast<wheelrail::Side>(w), sd, cd);
         if (!setup.spin) r.creepage.spin = 0.0;
       }
     }
@@ -136,21 +137,22 @@ void wheelset_contact(const WheelsetContactSetup& setup, const WheelsetState& st
     const Vector6 known = applied + creep_wrench;
     const double roll_rhs = known[3] + iy * spin_rate * st.yaw_dot - ix * st.roll_acc_rest;
     const double z_rhs = known[2] - m * st.z_acc_rest;
-    if (setup.fixed) {
-      Eigen::Matrix2d a;
-      a << -g[0][2], -g[1][2], -g[0][3], -g[1][3];
-      const Eigen::Vector2d x = a.partialPivLu().solve(Eigen::Vector2d(z_rhs, roll_rhs));
-      load = {x[0], x[1]};
-      y_acc = 0.0;
-    } else {
-      Eigen::Matrix3d a;
-      a << m, -g[0][1], -g[1][1],
-           m * st.z_dy, -g[0][2], -g[1][2],
-           ix * st.roll_dy, -g[0][3], -g[1][3];
-      const Eigen::Vector3d x = a.partialPivLu().solve(Eigen::Vector3d(known[1], z_rhs, roll_rhs));
-      y_acc = x[0];
-      load = {x[1], x[2]};
-    }
+    // The lateral, vertical and roll equations in (ÿ, N_L, N_R):
+    //   m ÿ      − g_L,y N_L − g_R,y N_R = F_y,
+    //   m z' ÿ   − g_L,z N_L − g_R,z N_R = z_rhs,
+    //   I_x φ' ÿ − g_L,φ N_L − g_R,φ N_R = roll_rhs.
+    // Solved by hand: ÿ eliminated with the first row (pivot m; the column's other entries are
+    // at most of its order, |z'| <~ 1 and I_x |φ'| <~ m even in flange contact, so no pivoting),
+    // then Cramer's rule on the 2x2 in the loads (determinant about cos²δ times the 1.5 m
+    // between the wheels). Eigen's general pivoted LU here was 7 % of a right-hand side's
+    // instructions.
+    const double zy = setup.fixed ? 0.0 : st.z_dy, roll_y = setup.fixed ? 0.0 : ix * st.roll_dy / m;
+    const double fy = setup.fixed ? 0.0 : known[1];
+    const double a00 = zy * g[0][1] - g[0][2], a01 = zy * g[1][1] - g[1][2], b0 = z_rhs - zy * fy;
+    const double a10 = roll_y * g[0][1] - g[0][3], a11 = roll_y * g[1][1] - g[1][3], b1 = roll_rhs - roll_y * fy;
+    const double det = a00 * a11 - a01 * a10;
+    load = {(b0 * a11 - a01 * b1) / det, (a00 * b1 - a10 * b0) / det};
+    y_acc = setup.fixed ? 0.0 : (fy + g[0][1] * load[0] + g[1][1] * load[1]) / m;
     if (pass == kLoadIterations) {
       const double yaw_moment = known[5] + load[0] * g[0][5] + load[1] * g[1][5] - iy * spin_rate * st.roll_dot;
       out.yaw_acc = setup.fixed ? 0.0 : yaw_moment / iz;

@@ -9,6 +9,10 @@
 namespace raildyn::wheelrail {
 
 Creepages creepages(const WheelsetMotion& m, const ContactPoint& p, Side side) {
+  return creepages(m, p, side, std::sin(p.contact_angle), std::cos(p.contact_angle));
+}
+
+Creepages creepages(const WheelsetMotion& m, const ContactPoint& p, Side side, double sd, double cd) {
   if (!(m.speed > 0.0)) {
     std::ostringstream o;
     o << "creepages: expected speed > 0 m/s (creepages are undefined at rest), got " << m.speed;
@@ -25,7 +29,6 @@ Creepages creepages(const WheelsetMotion& m, const ContactPoint& p, Side side) {
   const Eigen::Vector3d v = Eigen::Vector3d(m.speed + m.x_dot, m.y_dot, m.z_dot) + omega.cross(arm);
   // Normal tilted toward the track centre: -y for the left wheel, +y for the right.
   const double toward_centre = (side == Side::left) ? -1.0 : 1.0;
-  const double sd = std::sin(p.contact_angle), cd = std::cos(p.contact_angle);
   const Eigen::Vector3d n(0.0, toward_centre * sd, cd);
   const Eigen::Vector3d e1 = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d e2 = n.cross(e1);

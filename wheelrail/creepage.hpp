@@ -41,5 +41,9 @@ struct Creepages {
 /// Creepages at contact point `p` of the wheel on `side`. Throws
 /// std::invalid_argument if speed <= 0.
 Creepages creepages(const WheelsetMotion& motion, const ContactPoint& p, Side side);
+/// The same with sin δ and cos δ of p.contact_angle given, for a caller that has
+/// them already (the vehicle's contact evaluation: one sincos less per point).
+Creepages creepages(const WheelsetMotion& motion, const ContactPoint& p, Side side, double sin_delta,
+                    double cos_delta);
 
 }  // namespace raildyn::wheelrail
