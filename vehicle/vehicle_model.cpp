@@ -119,6 +119,11 @@ VehicleModel::VehicleModel(const VehicleParams& params, TrackInput track)
     element_blocks_.push_back({0, 0, d.z_begin, d.z_count});
     elements_.push_back(std::move(d));
   }
+  std::set<std::size_t> loaded;
+  for (const ElementData& e : elements_)
+    for (std::size_t m : {e.marker_i, e.marker_j})
+      if (markers_[m].body != kTrack) loaded.insert(m);
+  loaded_markers_.assign(loaded.begin(), loaded.end());
 }
 
 std::vector<double> VehicleModel::initial_state() const {
@@ -135,6 +140,8 @@ Workspace VehicleModel::make_workspace() const {
   ws.body_acceleration.assign(nb, Vector6::Zero());
   ws.body_wrench.assign(nb, Vector6::Zero());
   ws.elements.resize(elements_.size());
+  ws.marker_motion.resize(markers_.size());
+  ws.marker_force.assign(markers_.size(), Eigen::Vector3d::Zero());
   ws.contact_samples.resize(nw);
   ws.wheelsets.resize(nw);
   ws.wheelset_states.resize(nw);
@@ -263,14 +270,18 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
     ws.body_wrench[b].head<3>() = params_.bodies[b].mass * load_per_kg;
   }
 
-  // Force elements.
-  const PointMotion fixed_point{};
+  // Force elements: at the markers' motions; their forces summed per marker, whose moment
+  // on its body follows once all are in (force_moment is linear in the force).
+  for (std::size_t m : loaded_markers_) {
+    ws.marker_motion[m] = point_motion(ws.body_motion[markers_[m].body], markers_[m].arm);
+    ws.marker_force[m].setZero();
+  }
   for (std::size_t e = 0; e < elements_.size(); ++e) {
     const ElementData& el = elements_[e];
     const MarkerData& mi = markers_[el.marker_i];
     const MarkerData& mj = markers_[el.marker_j];
-    const PointMotion pi = (mi.body == kTrack) ? fixed_point : point_motion(ws.body_motion[mi.body], mi.arm);
-    const PointMotion pj = (mj.body == kTrack) ? fixed_point : point_motion(ws.body_motion[mj.body], mj.arm);
+    const PointMotion& pi = ws.marker_motion[el.marker_i];
+    const PointMotion& pj = ws.marker_motion[el.marker_j];
     const std::span<const double> z = y.subspan(el.z_begin, el.z_count);
     const std::span<double> z_dot = y_dot.subspan(el.z_begin, el.z_count);
     ElementLoad& l = ws.elements[e];
@@ -281,15 +292,19 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
                              : std::string());
     }
     if (mi.body != kTrack) {
-      Vector6& w = ws.body_wrench[mi.body];
-      w.head<3>() += l.force_i;
-      w.tail<3>() += force_moment(ws.body_motion[mi.body].rotation, mi.arm, l.force_i) + l.moment_i;
+      ws.marker_force[el.marker_i] += l.force_i;
+      ws.body_wrench[mi.body].tail<3>() += l.moment_i;
     }
     if (mj.body != kTrack) {
-      Vector6& w = ws.body_wrench[mj.body];
-      w.head<3>() += l.force_j;
-      w.tail<3>() += force_moment(ws.body_motion[mj.body].rotation, mj.arm, l.force_j) + l.moment_j;
+      ws.marker_force[el.marker_j] += l.force_j;
+      ws.body_wrench[mj.body].tail<3>() += l.moment_j;
     }
+  }
+  for (std::size_t m : loaded_markers_) {
+    const MarkerData& md = markers_[m];
+    Vector6& w = ws.body_wrench[md.body];
+    w.head<3>() += ws.marker_force[m];
+    w.tail<3>() += force_moment(ws.body_motion[md.body].rotation, md.arm, ws.marker_force[m]);
   }
 
   // Accelerations.

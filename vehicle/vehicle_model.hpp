@@ -48,6 +48,10 @@ struct Workspace {
   std::vector<Vector6> body_acceleration;     ///< per body: (ẍ, ÿ, z̈, φ̈, χ̈, ψ̈), T axes; 0 for held DOFs
   std::vector<Vector6> body_wrench;           ///< per body: (F, M) at the CG of everything but contact [N, N·m]
   std::vector<ElementLoad> elements;          ///< per element
+  /// Per marker (index as VehicleParams::markers): its motion, T axes (zero on the track and
+  /// for markers no element uses), and the sum of the element forces at it [N].
+  std::vector<PointMotion> marker_motion;
+  std::vector<Eigen::Vector3d> marker_force;
   std::vector<ContactSample> contact_samples; ///< per wheelset (index in wheelsets())
   std::vector<WheelsetResult> wheelsets;      ///< per wheelset
   std::vector<WheelsetState> wheelset_states; ///< per wheelset
@@ -149,6 +153,9 @@ class VehicleModel {
   std::vector<StateBlock> body_blocks_, element_blocks_;
   std::vector<Eigen::Vector3d> body_position_;
   std::vector<MarkerData> markers_;
+  // Body markers some element uses: their motion and force's moment are computed once per
+  // evaluation, not once per element end (30 elements, 60 ends, 40 markers on hs_emu).
+  std::vector<std::size_t> loaded_markers_;
   std::vector<ElementData> elements_;
   std::vector<std::size_t> wheelset_bodies_;
   std::vector<int> wheelset_of_body_;  // -1 for rigid bodies
