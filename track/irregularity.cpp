@@ -60,6 +60,18 @@ std::vector<double> node_slopes(const std::vector<double>& s, const std::vector<
   return m;
 }
 
+// The cubic Hermite piece of node values v and slopes m on [s_i, s_i+1] (length h [m]) at
+// t = (s − s_i)/h: value, d/ds, d²/ds².
+Irregularity::ChannelSample hermite_piece(double h, double t, const std::vector<double>& v,
+                                          const std::vector<double>& m, std::size_t i) {
+  const double t2 = t * t;
+  const double t3 = t2 * t;
+  return {(2 * t3 - 3 * t2 + 1) * v[i] + (t3 - 2 * t2 + t) * h * m[i] + (-2 * t3 + 3 * t2) * v[i + 1] +
+              (t3 - t2) * h * m[i + 1],
+          ((6 * t2 - 6 * t) * (v[i] - v[i + 1])) / h + (3 * t2 - 4 * t + 1) * m[i] + (3 * t2 - 2 * t) * m[i + 1],
+          ((12 * t - 6) * (v[i] - v[i + 1])) / (h * h) + ((6 * t - 4) * m[i] + (6 * t - 2) * m[i + 1]) / h};
+}
+
 }  // namespace
 
 Irregularity::Irregularity(std::vector<double> s,
@@ -95,6 +107,7 @@ Irregularity::Irregularity(std::vector<double> s,
     }
     m_[index(c)] = node_slopes(s_, v);
   }
+  inverse_mean_step_ = static_cast<double>(s_.size() - 1) / (s_.back() - s_.front());
 }
 
 std::size_t Irregularity::interval(double s) const {
@@ -104,7 +117,21 @@ std::size_t Irregularity::interval(double s) const {
         << s;
     throw std::out_of_range(msg.str());
   }
-  const auto it = std::upper_bound(s_.begin(), s_.end() - 1, s);
+  // The i with s_i <= s < s_i+1 (the last interval for s = s_end), as std::upper_bound would
+  // find it, but guessed from the mean spacing and corrected by a step or two: exact on the
+  // uniform grids of generate() and of most files, where the vehicle asks four times per
+  // right-hand side and the ~13 halvings of a 2 km track at 0.25 m were a measurable share.
+  const std::size_t last = s_.size() - 2;
+  auto i = static_cast<std::size_t>(std::min((s - s_.front()) * inverse_mean_step_, static_cast<double>(last)));
+  for (int correction = 0; correction < 3; ++correction) {
+    if (s < s_[i])
+      --i;
+    else if (i < last && s_[i + 1] <= s)
+      ++i;
+    else
+      return i;
+  }
+  const auto it = std::upper_bound(s_.begin(), s_.end() - 1, s);  // a non-uniform grid
   return static_cast<std::size_t>(it - s_.begin()) - 1;
 }
 
@@ -114,38 +141,28 @@ double Irregularity::curvature(Channel c, double s) const { return curvature_in(
 
 std::array<Irregularity::ChannelSample, channel_count> Irregularity::at(double s) const {
   const std::size_t i = interval(s);
+  // h and t shared by the channels: the vehicle calls this four times per right-hand side,
+  // and twelve separate value/slope/curvature evaluations were most of its cost.
+  const double h = s_[i + 1] - s_[i];
+  const double t = (s - s_[i]) / h;
   std::array<ChannelSample, channel_count> out;
-  for (const Channel c : all_channels) out[index(c)] = {value_in(i, c, s), slope_in(i, c, s), curvature_in(i, c, s)};
+  for (const Channel c : all_channels) out[index(c)] = hermite_piece(h, t, v_[index(c)], m_[index(c)], i);
   return out;
 }
 
 double Irregularity::value_in(std::size_t i, Channel c, double s) const {
-  const auto& v = v_[index(c)];
-  const auto& m = m_[index(c)];
   const double h = s_[i + 1] - s_[i];
-  const double t = (s - s_[i]) / h;
-  const double t2 = t * t;
-  const double t3 = t2 * t;
-  return (2 * t3 - 3 * t2 + 1) * v[i] + (t3 - 2 * t2 + t) * h * m[i] +
-         (-2 * t3 + 3 * t2) * v[i + 1] + (t3 - t2) * h * m[i + 1];
+  return hermite_piece(h, (s - s_[i]) / h, v_[index(c)], m_[index(c)], i).value;
 }
 
 double Irregularity::slope_in(std::size_t i, Channel c, double s) const {
-  const auto& v = v_[index(c)];
-  const auto& m = m_[index(c)];
   const double h = s_[i + 1] - s_[i];
-  const double t = (s - s_[i]) / h;
-  const double t2 = t * t;
-  return ((6 * t2 - 6 * t) * (v[i] - v[i + 1])) / h + (3 * t2 - 4 * t + 1) * m[i] +
-         (3 * t2 - 2 * t) * m[i + 1];
+  return hermite_piece(h, (s - s_[i]) / h, v_[index(c)], m_[index(c)], i).slope;
 }
 
 double Irregularity::curvature_in(std::size_t i, Channel c, double s) const {
-  const auto& v = v_[index(c)];
-  const auto& m = m_[index(c)];
   const double h = s_[i + 1] - s_[i];
-  const double t = (s - s_[i]) / h;
-  return ((12 * t - 6) * (v[i] - v[i + 1])) / (h * h) + ((6 * t - 4) * m[i] + (6 * t - 2) * m[i + 1]) / h;
+  return hermite_piece(h, (s - s_[i]) / h, v_[index(c)], m_[index(c)], i).curvature;
 }
 
 RailIrregularity Irregularity::rails(double s) const {

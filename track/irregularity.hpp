@@ -64,6 +64,7 @@ class Irregularity {
   double curvature_in(std::size_t i, Channel c, double s) const;
 
   std::vector<double> s_;
+  double inverse_mean_step_ = 0.0;  // (samples − 1)/(s_end − s_begin) [1/m], interval()'s first guess
   std::array<std::vector<double>, channel_count> v_;
   std::array<std::vector<double>, channel_count> m_;  // node slopes of the C² spline
 };

@@ -78,6 +78,32 @@ TEST(Irregularity, AtGivesEveryChannelAsTheSingleCalls) {
   EXPECT_THROW(static_cast<void>(irr.at(2.71)), std::out_of_range);
 }
 
+// interval() guesses the sample interval from the mean spacing and corrects it a step or
+// two, falling back to a binary search: on a uniform grid (the guess path), on one with a
+// dense cluster (the guess many intervals off: the fallback), at the samples themselves and
+// at both ends, the spline still reproduces a cubic, i.e. every s found its interval.
+TEST(Irregularity, FindsTheIntervalOnUniformAndClusteredGrids) {
+  auto cubic = [](double x) { return 1e-3 * (x * x * x - 2.0 * x * x + 0.5 * x - 0.1); };
+  std::vector<double> uniform, clustered;
+  for (int i = 0; i <= 40; ++i) uniform.push_back(0.25 * i);
+  for (int i = 0; i <= 30; ++i) clustered.push_back(0.01 * i);  // 0 .. 0.3 m, dense
+  for (int i = 1; i <= 10; ++i) clustered.push_back(0.3 + 1.0 * i);  // .. 10.3 m, sparse
+  for (const std::vector<double>* grid : {&uniform, &clustered}) {
+    std::array<std::vector<double>, channel_count> v;
+    for (double x : *grid) {
+      v[0].push_back(cubic(x));
+      for (std::size_t c = 1; c < channel_count; ++c) v[c].push_back(0.0);
+    }
+    const Irregularity irr(*grid, v);
+    std::vector<double> at = *grid;
+    for (double x = grid->front(); x < grid->back(); x += 0.0731) at.push_back(x);
+    for (double x : at) {
+      EXPECT_NEAR(irr.value(Channel::alignment, x), cubic(x), 1e-13) << x;  // |cubic| <= 1.1 m
+      EXPECT_NEAR(irr.curvature(Channel::alignment, x), 1e-3 * (6 * x - 4), 1e-10) << x;
+    }
+  }
+}
+
 TEST(Irregularity, PerRailFromChannels) {
   const Irregularity irr = quadratic_track();
   const double x = 1.0;
