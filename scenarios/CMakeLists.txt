@@ -11,6 +11,7 @@ add_library(raildyn_scenarios
   kinds/damper_characterization/characterization_loader.cpp
   kinds/damper_characterization/characterization_report.cpp
   sim/cvode_integrator.cpp
+  sim/compiled_kernels.cpp
   sim/sparsity_pattern.cpp
   sim/grouped_jacobian.cpp
   io/result_file.cpp

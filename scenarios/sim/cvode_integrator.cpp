@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include "scenarios/sim/compiled_kernels.hpp"
 #include "scenarios/sim/grouped_jacobian.hpp"
 #include "scenarios/sim/sundials_compat.hpp"
 
@@ -212,6 +213,9 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
   const auto n = static_cast<sunindextype>(s.n);
   s.y = N_VNew_Serial(n, s.ctx);
   s.abstol = N_VNew_Serial(n, s.ctx);
+  if (!s.y || !s.abstol) throw std::runtime_error("N_VNew_Serial failed");
+  install_compiled_vector_kernels(s.y);  // CVODE's work vectors are clones of y
+  install_compiled_vector_kernels(s.abstol);
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(s.y));
   std::copy(options.absolute_tolerances.begin(), options.absolute_tolerances.end(),
             N_VGetArrayPointer(s.abstol));
@@ -238,6 +242,7 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
     s.increments.resize(s.n);
     s.grouped->set_refresh_columns(system.fast_states());
     s.jac = SUNSparseMatrix(n, n, static_cast<sunindextype>(s.grouped->pattern().nonzeros()), CSC_MAT, s.ctx);
+    install_compiled_sparse_kernels(s.jac);  // and the linear solver's saved copy, a clone
     s.solver = SUNLinSol_KLU(s.y, s.jac, s.ctx);
     if (!s.solver) throw std::runtime_error("SUNLinSol_KLU failed");
     s.check(CVodeSetLinearSolver(s.mem, s.solver, s.jac), "CVodeSetLinearSolver");

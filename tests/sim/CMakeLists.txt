@@ -8,3 +8,7 @@ raildyn_add_test(test_integration_methods
   SOURCES test_integration_methods.cpp
   LIBS raildyn_scenarios
   LABELS sim)
+raildyn_add_test(test_compiled_kernels
+  SOURCES test_compiled_kernels.cpp
+  LIBS raildyn_scenarios
+  LABELS sim)
