@@ -32,7 +32,10 @@ sim::IntegratorOptions integrator_options(const VehicleModel& m) {
 
 // After the static equilibrium at 50 m/s the symmetric car does not move:
 // every lateral, roll and yaw state stays below 1e-9 (m, rad) over 2 s, and the
-// vertical ones stay at the equilibrium (no drift).
+// vertical ones stay at the equilibrium (no drift). The absolute tolerances are
+// 1e-11 m / rad here, 100 times below the check: the lateral states sit at the
+// integrator's noise floor (about atol: with 1e-9 m they reached 0.2-1.0e-9 m,
+// depending on the rounding of CVODE's vector kernels; with 1e-11, 2e-12).
 TEST(Running, SymmetricVehicleOnPerfectTrackStaysCentred) {
   const VehicleModel& m = car();
   const double V = 50.0;
@@ -40,7 +43,9 @@ TEST(Running, SymmetricVehicleOnPerfectTrackStaysCentred) {
   const EquilibriumResult eq = static_equilibrium(m, sys.op(0.0), m.initial_state());
   EXPECT_LT(eq.residual_norm, 1e-8);
   std::vector<double> y = eq.y;
-  sim::CvodeIntegrator integ(sys, 0.0, y, integrator_options(m));
+  sim::IntegratorOptions o = integrator_options(m);
+  o.absolute_tolerances = tolerances(m, 1e-8);
+  sim::CvodeIntegrator integ(sys, 0.0, y, o);
   integ.advance_to(2.0, y);
   for (std::size_t i = 0; i < m.num_q(); ++i) {
     const std::string name = m.state_name(i);
