@@ -245,6 +245,11 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
     install_compiled_sparse_kernels(s.jac);  // and the linear solver's saved copy, a clone
     s.solver = SUNLinSol_KLU(s.y, s.jac, s.ctx);
     if (!s.solver) throw std::runtime_error("SUNLinSol_KLU failed");
+    // AMD fill-reducing ordering (0), not SUNDIALS' default COLAMD (1): the vehicle's
+    // pattern is structurally symmetric (each coupling goes both ways), which AMD on
+    // A + Aᵀ suits. hs_emu hydraulic (bench/vehicle_bench, callgrind over the run):
+    // klu_l_refactor 3.95e9 -> 1.45e9 instructions, the whole run 16.4e9 -> 12.8e9.
+    s.check(SUNLinSol_KLUSetOrdering(s.solver, 0), "SUNLinSol_KLUSetOrdering");
     s.check(CVodeSetLinearSolver(s.mem, s.solver, s.jac), "CVodeSetLinearSolver");
     s.check(CVodeSetJacFn(s.mem, &Impl::jacobian), "CVodeSetJacFn");
     // A new Jacobian every 200 steps at most, not CVODE's 51: on hs_emu most Jacobians were
