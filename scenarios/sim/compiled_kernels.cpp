@@ -106,13 +106,17 @@ int scale_add_multi(int count, Real* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
   return 0;
 }
 
-// The library's sparse kernels, for the cases the compiled ones pass on.
+// The library's sparse kernels, for the cases the compiled ones pass on: the same
+// for every sparse matrix, captured (once, thread-safely) from the first one prepared.
 struct LibrarySparse {
   SUNMatrix (*clone)(SUNMatrix) = nullptr;
   int (*copy)(SUNMatrix, SUNMatrix) = nullptr;
   int (*scale_add_identity)(Real, SUNMatrix) = nullptr;
 };
-LibrarySparse library_sparse;
+const LibrarySparse& library_sparse(SUNMatrix_Ops first = nullptr) {
+  static const LibrarySparse kernels{first->clone, first->copy, first->scaleaddi};
+  return kernels;
+}
 
 sunindextype stored(SUNMatrix A) { return SM_INDEXPTRS_S(A)[SM_NP_S(A)]; }
 
@@ -128,7 +132,7 @@ int sparse_copy(SUNMatrix A, SUNMatrix B) {
   const sunindextype nnz = stored(A);
   if (SM_SPARSETYPE_S(A) != SM_SPARSETYPE_S(B) || SM_ROWS_S(A) != SM_ROWS_S(B) ||
       SM_COLUMNS_S(A) != SM_COLUMNS_S(B) || SM_NNZ_S(B) < nnz)
-    return library_sparse.copy(A, B);
+    return library_sparse().copy(A, B);
   std::copy_n(SM_INDEXPTRS_S(A), SM_NP_S(A) + 1, SM_INDEXPTRS_S(B));
   std::copy_n(SM_INDEXVALS_S(A), nnz, SM_INDEXVALS_S(B));
   std::copy_n(SM_DATA_S(A), nnz, SM_DATA_S(B));
@@ -140,10 +144,10 @@ int sparse_copy(SUNMatrix A, SUNMatrix B) {
 int sparse_scale_add_identity(Real c, SUNMatrix A) {
   const sunindextype np = SM_NP_S(A);
   const sunindextype *start = SM_INDEXPTRS_S(A), *index = SM_INDEXVALS_S(A);
-  if (SM_ROWS_S(A) != SM_COLUMNS_S(A)) return library_sparse.scale_add_identity(c, A);
+  if (SM_ROWS_S(A) != SM_COLUMNS_S(A)) return library_sparse().scale_add_identity(c, A);
   for (sunindextype j = 0; j < np; ++j)
     if (std::find(index + start[j], index + start[j + 1], j) == index + start[j + 1])
-      return library_sparse.scale_add_identity(c, A);
+      return library_sparse().scale_add_identity(c, A);
   Real* values = SM_DATA_S(A);
   for (sunindextype j = 0; j < np; ++j)
     for (sunindextype k = start[j]; k < start[j + 1]; ++k) values[k] = c * values[k] + (index[k] == j ? 1.0 : 0.0);
@@ -151,7 +155,7 @@ int sparse_scale_add_identity(Real c, SUNMatrix A) {
 }
 
 SUNMatrix sparse_clone(SUNMatrix A) {
-  SUNMatrix B = library_sparse.clone(A);
+  SUNMatrix B = library_sparse().clone(A);
   if (B) install_compiled_sparse_kernels(B);
   return B;
 }
@@ -179,13 +183,12 @@ void install_compiled_vector_kernels(N_Vector v) {
 
 void install_compiled_sparse_kernels(SUNMatrix A) {
   SUNMatrix_Ops ops = A->ops;
-  if (ops->clone != sparse_clone) {
-    library_sparse = {ops->clone, ops->copy, ops->scaleaddi};
-    ops->clone = sparse_clone;
-    ops->copy = sparse_copy;
-    ops->scaleaddi = sparse_scale_add_identity;
-    ops->zero = sparse_zero;
-  }
+  if (ops->clone == sparse_clone) return;  // already prepared
+  library_sparse(ops);
+  ops->clone = sparse_clone;
+  ops->copy = sparse_copy;
+  ops->scaleaddi = sparse_scale_add_identity;
+  ops->zero = sparse_zero;
 }
 
 }  // namespace raildyn::sim
