@@ -137,10 +137,12 @@ struct CvodeIntegrator::Impl {
       }
       self->jacobian_rhs +=
           static_cast<long>(refresh ? self->grouped->refresh_group_count() : self->grouped->group_count());
-      const auto fn = refresh ? &GroupedDifferenceJacobian::refresh : &GroupedDifferenceJacobian::evaluate;
-      const RhsStatus status = ((*self->grouped).*fn)(
-          self->system, t, std::span<const double>(y, n), std::span<const double>(N_VGetArrayPointer(f_vec), n),
-          self->increments, std::span<double>(SUNSparseMatrix_Data(jac_matrix), p.nonzeros()));
+      const std::span<const double> y_span(y, n), f_span(N_VGetArrayPointer(f_vec), n);
+      const std::span<double> values(SUNSparseMatrix_Data(jac_matrix), p.nonzeros());
+      const RhsStatus status =
+          refresh ? self->grouped->refresh(self->system, t, y_span, f_span, self->increments, values)
+                  : self->grouped->evaluate(self->system, t, y_span, f_span, self->increments, values);
+      if (status != RhsStatus::ok) self->have_full = false;  // the kept columns may be half-written
       return status == RhsStatus::ok ? 0 : 1;
     } catch (const std::exception& e) {
       self->callback_exception = e.what();
