@@ -79,27 +79,34 @@ TEST(Irregularity, AtGivesEveryChannelAsTheSingleCalls) {
 }
 
 // interval() guesses the sample interval from the mean spacing and corrects it a step or
-// two, falling back to a binary search: on a uniform grid (the guess path), on one with a
-// dense cluster (the guess many intervals off: the fallback), at the samples themselves and
-// at both ends, the spline still reproduces a cubic, i.e. every s found its interval.
+// two, falling back to a binary search: on a uniform grid (the guess path) and on one with a
+// dense cluster (the guess many intervals off: the fallback). The data zigzag, so each piece
+// is a different cubic and a wrong interval extrapolates the wrong one. Reference: at every
+// sample the sample value; inside an interval the Hermite cubic of its two end values and
+// the node slopes (which the spline gives at the nodes whichever neighbouring piece is used).
 TEST(Irregularity, FindsTheIntervalOnUniformAndClusteredGrids) {
-  auto cubic = [](double x) { return 1e-3 * (x * x * x - 2.0 * x * x + 0.5 * x - 0.1); };
   std::vector<double> uniform, clustered;
   for (int i = 0; i <= 40; ++i) uniform.push_back(0.25 * i);
   for (int i = 0; i <= 30; ++i) clustered.push_back(0.01 * i);  // 0 .. 0.3 m, dense
   for (int i = 1; i <= 10; ++i) clustered.push_back(0.3 + 1.0 * i);  // .. 10.3 m, sparse
   for (const std::vector<double>* grid : {&uniform, &clustered}) {
     std::array<std::vector<double>, channel_count> v;
-    for (double x : *grid) {
-      v[0].push_back(cubic(x));
+    for (std::size_t i = 0; i < grid->size(); ++i) {
+      v[0].push_back((i % 2 ? 1.0 : -1.0) * 1e-3 * (1.0 + 0.1 * static_cast<double>(i)));  // [m]
       for (std::size_t c = 1; c < channel_count; ++c) v[c].push_back(0.0);
     }
     const Irregularity irr(*grid, v);
-    std::vector<double> at = *grid;
-    for (double x = grid->front(); x < grid->back(); x += 0.0731) at.push_back(x);
-    for (double x : at) {
-      EXPECT_NEAR(irr.value(Channel::alignment, x), cubic(x), 1e-13) << x;  // |cubic| <= 1.1 m
-      EXPECT_NEAR(irr.curvature(Channel::alignment, x), 1e-3 * (6 * x - 4), 1e-10) << x;
+    const std::vector<double>& x = *grid;
+    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(irr.value(Channel::alignment, x[i]), v[0][i], 1e-15) << x[i];
+    for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+      const double h = x[i + 1] - x[i];
+      const double m0 = irr.slope(Channel::alignment, x[i]), m1 = irr.slope(Channel::alignment, x[i + 1]);
+      for (double t : {0.3, 0.5, 0.9}) {
+        const double t2 = t * t, t3 = t2 * t;
+        const double hermite = (2 * t3 - 3 * t2 + 1) * v[0][i] + (t3 - 2 * t2 + t) * h * m0 +
+                               (-2 * t3 + 3 * t2) * v[0][i + 1] + (t3 - t2) * h * m1;
+        EXPECT_NEAR(irr.value(Channel::alignment, x[i] + t * h), hermite, 1e-12) << x[i] + t * h;
+      }
     }
   }
 }
