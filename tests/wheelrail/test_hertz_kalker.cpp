@@ -88,10 +88,11 @@ TEST(Kalker, InterpolatesLinearly) {
   EXPECT_THROW(kalker_coefficients(1.0, 0.6), std::out_of_range);
 }
 
-// The table a creep law holds, interpolated in ν once, and the one-off kalker_coefficients
-// agree to the last bit over the whole range (the creep laws' forces did not change when
-// they moved to the table: bench/vehicle_bench's step and RHS counts stayed identical),
-// with the same range checks.
+// The table a creep law holds, interpolated in ν once. kalker_coefficients() is now this
+// table built for one call, so their equality only guards the two entry points; the values
+// themselves are the literature checks above. What the table adds is checked here: between
+// the ν columns (0, 0.25, 0.5) it is linear in ν, so at a table row (a/b = 1) ν = 0.125 is
+// the mean of ν = 0 and 0.25; and the range checks.
 TEST(Kalker, TableAtOneNuIsTheTwoWayInterpolation) {
   for (const double nu : {0.0, 0.1, 0.25, 0.3, 0.5}) {
     const KalkerTable table(nu);
@@ -104,6 +105,11 @@ TEST(Kalker, TableAtOneNuIsTheTwoWayInterpolation) {
     }
   }
   EXPECT_NEAR(KalkerTable(0.3).at(1.0).c11, 4.336, 1e-12);
+  const KalkerCoefficients mid = KalkerTable(0.125).at(1.0), lo = KalkerTable(0.0).at(1.0),
+                           hi = KalkerTable(0.25).at(1.0);
+  EXPECT_NEAR(mid.c11, 0.5 * (lo.c11 + hi.c11), 1e-12);
+  EXPECT_NEAR(mid.c23, 0.5 * (lo.c23 + hi.c23), 1e-12);
+  EXPECT_GT(std::abs(hi.c11 - lo.c11), 0.1);  // the columns differ, so the mean is a real check
   EXPECT_THROW(KalkerTable(0.3).at(10.5), std::out_of_range);
   EXPECT_THROW(KalkerTable(-0.1), std::out_of_range);
 }
