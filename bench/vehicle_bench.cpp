@@ -27,13 +27,21 @@ double rms(const std::vector<double>& x) {
   return std::sqrt(s / static_cast<double>(x.size()));
 }
 
-/// rms of every ΣY and yaw-damper force channel, in channel order.
-std::vector<std::pair<std::string, double>> gate_values(const time_domain::TimeDomainResult& r) {
-  std::vector<std::pair<std::string, double>> out;
+/// Every ΣY and yaw-damper force channel, in channel order.
+std::vector<const time_domain::Channel*> gate_channels(const time_domain::TimeDomainResult& r) {
+  std::vector<const time_domain::Channel*> out;
   for (const time_domain::Channel& c : r.channels)
     if (c.path.ends_with("/sum_y") || (c.path.find("yaw_damper") != std::string::npos && c.path.ends_with("/force")))
-      out.emplace_back(c.path, rms(c.values));
+      out.push_back(&c);
   return out;
+}
+
+/// rms(x − x_ref) / rms(x_ref): the time histories' own difference, sample by sample
+/// (both runs output at the same instants), stricter than comparing the two rms values.
+double history_difference(const std::vector<double>& x, const std::vector<double>& x_ref) {
+  std::vector<double> d(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) d[i] = x[i] - x_ref[i];
+  return rms(d) / rms(x_ref);
 }
 
 }  // namespace
@@ -74,7 +82,7 @@ int main(int argc, char** argv) {
     s.speed = {V, 0.0, 100.0};
     s.duration = duration;
     s.sample_rate = 200.0;
-    std::vector<std::pair<std::string, double>> values[2];
+    time_domain::TimeDomainResult results[2];
     for (int k = 0; k < (reference ? 2 : 1); ++k) {
       s.solver.relative_tolerance = k == 0 ? 1e-5 : 1e-8;
       // The Maxwell variants have no stiff mode at 300 km/h (fastest eigenvalues -19 ± 261i
@@ -83,13 +91,13 @@ int main(int argc, char** argv) {
       // oil compressibility is stiff: BDF. The reference run is BDF for every variant, so the
       // gate compares two different methods.
       s.solver.method = k == 0 && variant != "hydraulic" ? sim::IntegrationMethod::adams : sim::IntegrationMethod::bdf;
-      const time_domain::TimeDomainResult r = time_domain::run_time_domain(s);
+      time_domain::TimeDomainResult& r = results[k];
+      r = time_domain::run_time_domain(s);
       if (r.failure) {
         std::printf("%s rtol %g: solver failure at t = %g s, %s: %s\n", variant.c_str(), s.solver.relative_tolerance,
                     r.failure->time, r.failure->state.c_str(), r.failure->reason.c_str());
         return 1;
       }
-      values[k] = gate_values(r);
       std::printf(
           "%-19s %s rtol %.0e: %7.2f simulated s per wall s (%.3f s wall), %ld steps, %ld RHS, %ld Jacobians, "
           "%ld error-test and %ld convergence failures, %ld iterations, %ld linear setups\n",
@@ -100,11 +108,15 @@ int main(int argc, char** argv) {
       if (k == 0) (variant == "hydraulic" ? hydraulic_cost : maxwell_cost) = r.wall_time;
     }
     if (!reference) continue;
-    double worst = 0.0;
-    for (std::size_t i = 0; i < values[0].size(); ++i)
-      worst = std::max(worst, std::abs(values[0][i].second / values[1][i].second - 1.0));
-    std::printf("  accuracy gate: worst rms difference (sum_y per wheelset, yaw-damper forces) %.3f %% (limit 1 %%)\n",
-                100 * worst);
+    const auto run = gate_channels(results[0]), ref = gate_channels(results[1]);
+    double worst = 0.0, worst_history = 0.0;
+    for (std::size_t i = 0; i < run.size(); ++i) {
+      worst = std::max(worst, std::abs(rms(run[i]->values) / rms(ref[i]->values) - 1.0));
+      worst_history = std::max(worst_history, history_difference(run[i]->values, ref[i]->values));
+    }
+    std::printf("  accuracy gate: worst rms difference (sum_y per wheelset, yaw-damper forces) %.3f %% (limit 1 %%); "
+                "time histories: worst rms(x - x_ref) / rms(x_ref) %.2f %%\n",
+                100 * worst, 100 * worst_history);
     ok = ok && worst <= 0.01;
   }
   if (hydraulic_cost > 0.0 && maxwell_cost > 0.0)
