@@ -100,11 +100,12 @@ int main(int argc, char** argv) {
       }
       std::printf(
           "%-19s %s rtol %.0e: %7.2f simulated s per wall s (%.3f s wall), %ld steps, %ld RHS, %ld Jacobians, "
-          "%ld error-test and %ld convergence failures, %ld iterations, %ld linear setups\n",
+          "%ld error-test and %ld convergence failures, %ld iterations, %ld linear setups, %ld damper-only RHS\n",
           variant.c_str(), s.solver.method == sim::IntegrationMethod::adams ? "adams" : "bdf  ",
           s.solver.relative_tolerance, duration / r.wall_time, r.wall_time, r.stats.steps,
           r.stats.rhs_evaluations, r.stats.jacobian_evaluations, r.stats.error_test_failures,
-          r.stats.nonlinear_convergence_failures, r.stats.nonlinear_iterations, r.stats.linear_setups);
+          r.stats.nonlinear_convergence_failures, r.stats.nonlinear_iterations, r.stats.linear_setups,
+          r.stats.local_rhs_evaluations);
       if (k == 0) (variant == "hydraulic" ? hydraulic_cost : maxwell_cost) = r.wall_time;
     }
     if (!reference) continue;

@@ -1,5 +1,6 @@
 #include "vehicle/vehicle_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -352,6 +353,50 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
     }
   }
   return valid;
+}
+
+bool VehicleModel::element_on_rigid_bodies(std::size_t e) const {
+  for (std::size_t m : {elements_.at(e).marker_i, elements_[e].marker_j})
+    if (markers_[m].body != kTrack && wheelset_of_body_[markers_[m].body] >= 0) return false;
+  return true;
+}
+
+bool VehicleModel::rhs_after_element_states(const Operating& op, const Workspace& base,
+                                            std::span<const double> base_y_dot, std::span<const double> y,
+                                            std::span<const std::size_t> changed, std::span<double> y_dot) const {
+  std::copy(base_y_dot.begin(), base_y_dot.end(), y_dot.begin());
+  bool valid = true;
+  for (std::size_t e : changed) {
+    if (!element_on_rigid_bodies(e))
+      throw std::invalid_argument("vehicle: rhs_after_element_states: force element '" + params_.elements[e].name +
+                                  "' ends on a wheelset");
+    const ElementData& el = elements_[e];
+    const ElementLoad load = el.model->evaluate(op.time, base.marker_motion[el.marker_i], base.marker_motion[el.marker_j],
+                                                y.subspan(el.z_begin, el.z_count),
+                                                y_dot.subspan(el.z_begin, el.z_count));
+    valid = valid && load.valid;
+    const ElementLoad& before = base.elements[e];
+    add_load_change(el.marker_i, load.force_i - before.force_i, load.moment_i - before.moment_i, base, y_dot);
+    add_load_change(el.marker_j, load.force_j - before.force_j, load.moment_j - before.moment_j, base, y_dot);
+  }
+  return valid;
+}
+
+void VehicleModel::add_load_change(std::size_t m, const Eigen::Vector3d& force_change,
+                                   const Eigen::Vector3d& moment_change, const Workspace& base,
+                                   std::span<double> y_dot) const {
+  const MarkerData& md = markers_[m];
+  if (md.body == kTrack) return;
+  Vector6 wrench_change;
+  wrench_change.head<3>() = force_change;
+  wrench_change.tail<3>() = moment_change + force_moment(base.body_motion[md.body].rotation, md.arm, force_change);
+  const BodyParams& p = params_.bodies[md.body];
+  for (std::size_t k = 0; k < kDofCount; ++k) {
+    const int i = q_index_[md.body][k];
+    if (i < 0) continue;
+    const double inertia = (k < 3) ? p.mass : p.inertia[static_cast<Eigen::Index>(k - 3)];
+    y_dot[num_q_ + static_cast<std::size_t>(i)] += wrench_change[static_cast<Eigen::Index>(k)] / inertia;
+  }
 }
 
 std::string VehicleModel::state_name(std::size_t i) const {

@@ -90,6 +90,19 @@ class VehicleModel {
   /// std::out_of_range when s leaves the layout or irregularity, and
   /// std::invalid_argument for a speed below 1 m/s with free wheelsets.
   bool rhs(const Operating& op, std::span<const double> y, std::span<double> y_dot, Workspace& ws) const;
+  /// Whether element e joins rigid bodies (or a rigid body and the track), not a wheelset.
+  bool element_on_rigid_bodies(std::size_t e) const;
+  /// ẏ at y, which differs from the state of a finished rhs() evaluation (its Workspace
+  /// `base` and result `base_y_dot`, at the same op) only in the states of the elements
+  /// `changed`, each element_on_rigid_bodies(): re-evaluates those elements alone and adds
+  /// their change of load to the accelerations of the bodies they join. Exact: a rigid
+  /// body's acceleration is its wrench over its inertia, and nothing else reads the
+  /// elements' states. For the Jacobian columns of the elements' states, at the cost of the
+  /// elements instead of the whole vehicle. Returns false as rhs() does; throws
+  /// std::invalid_argument for an element on a wheelset (its contact reacts nonlinearly).
+  bool rhs_after_element_states(const Operating& op, const Workspace& base, std::span<const double> base_y_dot,
+                                std::span<const double> y, std::span<const std::size_t> changed,
+                                std::span<double> y_dot) const;
   /// Why `rhs` would return false (empty when it would not).
   std::string domain_error(const Operating& op, std::span<const double> y) const;
 
@@ -142,6 +155,10 @@ class VehicleModel {
     std::size_t marker_i, marker_j;
     std::size_t z_begin, z_count;
   };
+  /// Adds the change (ΔF at marker m [N], couple ΔM [N·m]) of an element's load to the
+  /// accelerations in y_dot of m's body, a rigid body rotated as in `base` (nothing on the track).
+  void add_load_change(std::size_t m, const Eigen::Vector3d& force_change, const Eigen::Vector3d& moment_change,
+                       const Workspace& base, std::span<double> y_dot) const;
   bool evaluate(const Operating& op, std::span<const double> y, std::span<double> y_dot, Workspace& ws,
                 std::string* why) const;
 

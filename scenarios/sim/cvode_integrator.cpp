@@ -30,6 +30,7 @@ IntegratorStats& IntegratorStats::operator+=(const IntegratorStats& other) {
   nonlinear_convergence_failures += other.nonlinear_convergence_failures;
   nonlinear_iterations += other.nonlinear_iterations;
   linear_setups += other.linear_setups;
+  local_rhs_evaluations += other.local_rhs_evaluations;
   return *this;
 }
 
@@ -59,6 +60,7 @@ struct CvodeIntegrator::Impl {
   long last_full_step = 0, last_request_step = 0;
   bool have_full = false;
   long jacobian_rhs = 0;           // rhs calls of the grouped Jacobian since the last (re)initialization
+  long jacobian_local_rhs = 0;     // its rhs_fast_perturbed calls, likewise
   IntegratorStats previous;       // counters of earlier (re)initializations
   std::string last_cvode_message;  // captured instead of printed to stderr
   std::string callback_exception;  // an exception thrown by the system inside a callback
@@ -135,13 +137,14 @@ struct CvodeIntegrator::Impl {
         self->last_full_step = step;
         self->have_full = true;
       }
-      self->jacobian_rhs +=
-          static_cast<long>(refresh ? self->grouped->refresh_group_count() : self->grouped->group_count());
+      const long rhs_before = self->grouped->rhs_calls(), local_before = self->grouped->local_calls();
       const std::span<const double> y_span(y, n), f_span(N_VGetArrayPointer(f_vec), n);
       const std::span<double> values(SUNSparseMatrix_Data(jac_matrix), p.nonzeros());
       const RhsStatus status =
           refresh ? self->grouped->refresh(self->system, t, y_span, f_span, self->increments, values)
                   : self->grouped->evaluate(self->system, t, y_span, f_span, self->increments, values);
+      self->jacobian_rhs += self->grouped->rhs_calls() - rhs_before;
+      self->jacobian_local_rhs += self->grouped->local_calls() - local_before;
       if (status != RhsStatus::ok) self->have_full = false;  // the kept columns may be half-written
       return status == RhsStatus::ok ? 0 : 1;
     } catch (const std::exception& e) {
@@ -168,6 +171,7 @@ struct CvodeIntegrator::Impl {
     if (solver) {  // no linear solver with fixed-point iterations
       CVodeGetNumLinRhsEvals(mem, &value);
       s.rhs_evaluations += value + jacobian_rhs;
+      s.local_rhs_evaluations = jacobian_local_rhs;
       CVodeGetNumJacEvals(mem, &s.jacobian_evaluations);
     }
     CVodeGetNumErrTestFails(mem, &s.error_test_failures);
@@ -273,6 +277,7 @@ void CvodeIntegrator::reinitialize(double t, std::span<const double> y) {
   Impl& s = *impl_;
   s.previous += s.current();
   s.jacobian_rhs = 0;
+  s.jacobian_local_rhs = 0;
   s.have_full = false;  // the step count restarts, and the state may have jumped
   std::copy(y.begin(), y.end(), N_VGetArrayPointer(s.y));
   s.check(CVodeReInit(s.mem, t, s.y), "CVodeReInit");

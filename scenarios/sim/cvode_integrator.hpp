@@ -46,6 +46,9 @@ struct IntegratorStats {
   long nonlinear_convergence_failures = 0;
   long nonlinear_iterations = 0;     ///< Newton or fixed-point iterations
   long linear_setups = 0;            ///< iteration matrices I − γJ formed and factorized (BDF)
+  /// Jacobian columns' evaluations by the system's local path (OdeSystem::rhs_fast_perturbed:
+  /// on a vehicle, the yaw dampers alone), not counted in rhs_evaluations.
+  long local_rhs_evaluations = 0;
   IntegratorStats& operator+=(const IntegratorStats& other);
 };
 

@@ -27,7 +27,10 @@ class GroupedDifferenceJacobian {
   RhsStatus evaluate(const OdeSystem& system, double t, std::span<const double> y, std::span<const double> f0,
                      std::span<const double> increments, std::span<double> values);
 
-  /// The columns refresh() recomputes, grouped among themselves.
+  /// The columns refresh() recomputes (the system's fast states), grouped among
+  /// themselves. When the system offers its local path at (t, y)
+  /// (OdeSystem::begin_fast_perturbations), evaluate() and refresh() difference these
+  /// columns with rhs_fast_perturbed() and evaluate() the others in their own groups.
   void set_refresh_columns(const std::vector<std::size_t>& columns);
   std::size_t refresh_group_count() const { return refresh_groups_.size(); }
   /// As evaluate() for the refresh columns only; the other columns keep the
@@ -35,12 +38,21 @@ class GroupedDifferenceJacobian {
   RhsStatus refresh(const OdeSystem& system, double t, std::span<const double> y, std::span<const double> f0,
                     std::span<const double> increments, std::span<double> values);
 
+  /// Calls so far of system.rhs (counting a begin_fast_perturbations that returned
+  /// true as one) and of system.rhs_fast_perturbed.
+  long rhs_calls() const { return rhs_calls_; }
+  long local_calls() const { return local_calls_; }
+
  private:
   SparsityPattern pattern_;
   RhsStatus evaluate_groups(const std::vector<std::vector<std::size_t>>& groups, const OdeSystem& system, double t,
-                            std::span<const double> y, std::span<const double> f0, std::span<const double> increments);
+                            std::span<const double> y, std::span<const double> f0, std::span<const double> increments,
+                            bool local);
+  bool begin_local(const OdeSystem& system, double t, std::span<const double> y);
   std::vector<std::vector<std::size_t>> group_columns_;  // columns of each group
   std::vector<std::vector<std::size_t>> refresh_groups_;  // the refresh columns, grouped
+  std::vector<std::vector<std::size_t>> other_groups_;    // the other columns, grouped among themselves
+  long rhs_calls_ = 0, local_calls_ = 0;
   std::vector<double> last_values_;                       // as pattern().rows
   std::vector<double> y_perturbed_, f_perturbed_;         // scratch [unit of y], [unit of f]
 };

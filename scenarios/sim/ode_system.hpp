@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,6 +36,20 @@ class OdeSystem {
   /// a failed Newton iteration the sparse path refreshes only their columns, the
   /// others every few hundred steps. Empty (the default): every refresh is full.
   virtual std::vector<std::size_t> fast_states() const { return {}; }
+  /// Optional cheap path for the Jacobian columns of fast_states(). A system that can
+  /// update f locally when only fast states change overrides both: after
+  /// begin_fast_perturbations(t, y) returned true, rhs_fast_perturbed(y_p, f) gives
+  /// f(t, y_p) for any y_p that differs from y only in fast states, computing only what
+  /// those states change (the vehicle re-evaluates the force elements that own them).
+  /// begin_ evaluates f(t, y) once and keeps what it needs; false (the default): no local
+  /// path at this (t, y), use rhs(). Results equal rhs()'s up to rounding.
+  virtual bool begin_fast_perturbations(double /*t*/, std::span<const double> /*y*/) const { return false; }
+  virtual RhsStatus rhs_fast_perturbed(std::span<const double> y_perturbed, std::span<double> y_dot) const;
 };
+
+inline RhsStatus OdeSystem::rhs_fast_perturbed(std::span<const double>, std::span<double>) const {
+  throw std::logic_error("OdeSystem::rhs_fast_perturbed called without a local path (begin_fast_perturbations "
+                         "returned false)");
+}
 
 }  // namespace raildyn::sim

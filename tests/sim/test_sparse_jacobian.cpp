@@ -141,12 +141,13 @@ TEST_P(SparseJacobian, ARefreshRecomputesTheFastStatesColumnsAndKeepsTheOthers) 
   ASSERT_EQ(system.rhs(0.0, y1, f1), sim::RhsStatus::ok);
 
   std::vector<double> at0(pattern.nonzeros()), at1(pattern.nonzeros()), refreshed(pattern.nonzeros());
+  const std::vector<std::size_t> fast = system.fast_states();
+  ASSERT_EQ(fast.size(), n - model.z_offset());  // the yaw dampers' states
   sim::GroupedDifferenceJacobian full(pattern);
+  full.set_refresh_columns(fast);  // so that full evaluations difference the fast columns alike
   ASSERT_EQ(full.evaluate(system, 0.0, y0, f0, h, at0), sim::RhsStatus::ok);
   ASSERT_EQ(full.evaluate(system, 0.0, y1, f1, h, at1), sim::RhsStatus::ok);
   sim::GroupedDifferenceJacobian partial(pattern);
-  const std::vector<std::size_t> fast = system.fast_states();
-  ASSERT_EQ(fast.size(), n - model.z_offset());  // the yaw dampers' states
   partial.set_refresh_columns(fast);
   EXPECT_EQ(partial.refresh_group_count(), fast.size());  // the carbody rows see every damper state
   ASSERT_EQ(partial.evaluate(system, 0.0, y0, f0, h, refreshed), sim::RhsStatus::ok);
@@ -191,6 +192,53 @@ TEST_P(SparseJacobian, AMissingEntryIsDetected) {
   const std::vector<double> y = perturbed_state(model, system);
   const Mismatch m = compare(model, system, sim::make_sparsity_pattern(model.size(), entries), y);
   EXPECT_GE(m.outside, 1u);
+}
+
+// The yaw dampers join bogie frames and carbody, both rigid: a change of a damper's
+// states changes ẏ only through that damper, so the vehicle's local path
+// (VehicleSystem::rhs_fast_perturbed: the damper alone, its change of load added to the
+// two bodies' accelerations) must give the full right-hand side at the perturbed state.
+// Expected: the damper's own ż rows exactly (the same function of the same inputs); the
+// body rows to rounding of the wrench sums, 1e-12 of (|ÿ| + 1 m/s²) (1e-16 of the
+// carbody's gravity over its mass is ~1e-15 m/s²). A damper state the local path
+// ignored would move the damper's force by ~1e2-1e4 N, ~1e-2-1 m/s² on a bogie.
+TEST_P(SparseJacobian, TheDamperOnlyPathGivesTheFullRightHandSide) {
+  const vehicle::VehicleModel model(hs_emu(GetParam()));
+  const vehicle_run::VehicleSystem system(model, {kSpeed, 0.0, 0.0});
+  const std::size_t n = model.size();
+  const std::vector<double> y = perturbed_state(model, system);
+  ASSERT_TRUE(system.begin_fast_perturbations(0.0, y));
+  std::vector<double> f_local(n), f_full(n), f0(n);
+  ASSERT_EQ(system.rhs(0.0, y, f0), sim::RhsStatus::ok);
+  std::size_t moved = 0;
+  for (std::size_t j : system.fast_states()) {
+    std::vector<double> yp = y;
+    yp[j] += 0.2 * model.state_info(j).typical_magnitude;  // large enough to see, inside the damper's domain
+    if (j + 1 < n) yp[j + 1] -= 0.1 * model.state_info(j + 1).typical_magnitude;  // two states at once
+    ASSERT_EQ(system.rhs_fast_perturbed(yp, f_local), sim::RhsStatus::ok) << model.state_name(j);
+    ASSERT_EQ(system.rhs(0.0, yp, f_full), sim::RhsStatus::ok) << model.state_name(j);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double tolerance = i >= model.z_offset() ? 0.0 : 1e-12 * (std::abs(f_full[i]) + 1.0);
+      EXPECT_LE(std::abs(f_local[i] - f_full[i]), tolerance)
+          << "d/dt " << model.state_name(i) << " with " << model.state_name(j) << " perturbed";
+      moved += i < model.z_offset() && std::abs(f_full[i] - f0[i]) > 1e-6;
+    }
+  }
+  EXPECT_GT(moved, 0u);  // the perturbations did reach the bodies
+}
+
+TEST(SparseJacobianLocalPath, OnlyElementsBetweenRigidBodiesQualify) {
+  const vehicle::VehicleModel model(hs_emu("hydraulic"));
+  const std::size_t primary = *model.element_index("bogie1_primary1_l");
+  EXPECT_FALSE(model.element_on_rigid_bodies(primary));
+  EXPECT_TRUE(model.element_on_rigid_bodies(*model.element_index("bogie1_yaw_damper_l")));
+  vehicle::Workspace ws = model.make_workspace();
+  std::vector<double> y = model.initial_state(), y_dot(model.size());
+  const vehicle::Operating op{0.0, 0.0, kSpeed};
+  ASSERT_TRUE(model.rhs(op, y, y_dot, ws));
+  const std::vector<std::size_t> changed{primary};
+  std::vector<double> out(model.size());
+  EXPECT_THROW(model.rhs_after_element_states(op, ws, y_dot, y, changed, out), std::invalid_argument);
 }
 
 INSTANTIATE_TEST_SUITE_P(YawDampers, SparseJacobian, ::testing::Values("hydraulic", "maxwell_fitted"));

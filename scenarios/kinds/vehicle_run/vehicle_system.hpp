@@ -24,7 +24,7 @@ struct SpeedProfile {
 class VehicleSystem final : public sim::OdeSystem {
  public:
   VehicleSystem(const vehicle::VehicleModel& model, SpeedProfile profile)
-      : model_(model), profile_(profile), ws_(model.make_workspace()) {}
+      : model_(model), profile_(profile), ws_(model.make_workspace()), base_{{}, model.make_workspace(), {}, {}, {}} {}
   std::size_t size() const override { return model_.size(); }
   sim::RhsStatus rhs(double t, std::span<const double> y, std::span<double> y_dot) const override {
     return model_.rhs(op(t), y, y_dot, ws_) ? sim::RhsStatus::ok : sim::RhsStatus::recoverable;
@@ -42,12 +42,24 @@ class VehicleSystem final : public sim::OdeSystem {
     for (std::size_t i = model_.z_offset(); i < model_.size(); ++i) states.push_back(i);
     return states;
   }
+  /// Local path when every state-carrying element joins rigid bodies (yaw dampers between
+  /// bogie frame and carbody): a perturbed damper state then re-evaluates that damper only.
+  bool begin_fast_perturbations(double t, std::span<const double> y) const override;
+  sim::RhsStatus rhs_fast_perturbed(std::span<const double> y_perturbed, std::span<double> y_dot) const override;
   vehicle::Operating op(double t) const { return {t, profile_.position(t), profile_.speed(t)}; }
 
  private:
   const vehicle::VehicleModel& model_;
   SpeedProfile profile_;
   mutable vehicle::Workspace ws_;  // scratch only: every rhs overwrites it
+  // The evaluation begin_fast_perturbations() keeps for rhs_fast_perturbed().
+  struct PerturbationBase {
+    vehicle::Operating op;
+    vehicle::Workspace ws;
+    std::vector<double> y, y_dot;
+    std::vector<std::size_t> changed;  // scratch: elements whose states differ from y
+  };
+  mutable PerturbationBase base_;
 };
 
 /// CVODE absolute tolerance of each state: factor × rtol × its typical magnitude
