@@ -239,6 +239,14 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
     s.fixed_point = SUNNonlinSol_FixedPoint(s.y, 0, s.ctx);  // no Anderson acceleration
     if (!s.fixed_point) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
     s.check(CVodeSetNonlinearSolver(s.mem, s.fixed_point), "CVodeSetNonlinearSolver");
+    // Corrector convergence test: accept the iterate once its estimated remaining
+    // correction is below the local error tolerance (coefficient 1), not a tenth of it
+    // (CVODE's default 0.1). Each step's error test still compares the accumulated
+    // correction (Milne's predictor-corrector estimate) with the tolerance, so the step
+    // stays error-controlled; the default only bought a second iteration on most steps.
+    // hs_emu Maxwell, bench/vehicle_bench: 101 410 -> 64 898 RHS, steps 51 392 -> 54 173,
+    // time histories against the rtol-1e-8 reference 0.02 % off either way.
+    s.check(CVodeSetNonlinConvCoef(s.mem, 1.0), "CVodeSetNonlinConvCoef");
   } else if (entries.empty()) {
     s.jac = SUNDenseMatrix(n, n, s.ctx);
     s.solver = SUNLinSol_Dense(s.y, s.jac, s.ctx);
