@@ -36,13 +36,18 @@ struct PointMotion {
 };
 
 /// The motion of the point at arm r = p_TM − p_TB [m] of a body moving as `body`.
+/// The double cross products are expanded (a × (b × c) = b (a·c) − c (a·b)): two
+/// cross products and four dot products instead of five cross products, in every
+/// right-hand side for every loaded marker.
 inline PointMotion point_motion(const PointMotion& body, const Eigen::Vector3d& arm) {
   const Eigen::Vector3d& th = body.rotation;
   const Eigen::Vector3d& om = body.angular_velocity;
-  const Eigen::Vector3d th_r = th.cross(arm);
+  const double th_r = th.dot(arm), om_r = om.dot(arm);
   PointMotion m = body;
-  m.displacement += th_r + 0.5 * th.cross(th_r);
-  m.velocity += om.cross(arm) + 0.5 * (om.cross(th_r) + th.cross(om.cross(arm)));
+  // θ × r + ½ θ × (θ × r)
+  m.displacement += th.cross(arm) + 0.5 * (th_r * th - th.squaredNorm() * arm);
+  // ω × r + ½ (ω × (θ × r) + θ × (ω × r))
+  m.velocity += om.cross(arm) + 0.5 * (om_r * th + th_r * om) - om.dot(th) * arm;
   return m;
 }
 
@@ -62,9 +67,11 @@ inline Eigen::Vector3d point_acceleration(const PointMotion& body, const Eigen::
 }
 
 /// Moment about the CG [N·m] of a force F [N] at arm r [m] of a body rotated by θ [rad].
+/// r × F + ½ ((θ × r) × F + r × (F × θ)), the double cross products expanded as in point_motion.
 inline Eigen::Vector3d force_moment(const Eigen::Vector3d& rotation, const Eigen::Vector3d& arm,
                                     const Eigen::Vector3d& force) {
-  return arm.cross(force) + 0.5 * (rotation.cross(arm).cross(force) + arm.cross(force.cross(rotation)));
+  const double th_r = rotation.dot(arm);
+  return arm.cross(force) + 0.5 * (force.dot(rotation) * arm + th_r * force) - arm.dot(force) * rotation;
 }
 
 }  // namespace raildyn::vehicle

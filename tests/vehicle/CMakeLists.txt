@@ -9,6 +9,7 @@ raildyn_add_test(test_vehicle
     test_hydraulic_equilibrium.cpp
     test_damper_in_vehicle.cpp
     test_contact_table_cache.cpp
+    test_marker_kinematics.cpp
   LIBS raildyn_vehicle raildyn_scenarios
   LABELS vehicle)
 
