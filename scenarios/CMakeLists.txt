@@ -12,6 +12,8 @@ add_library(raildyn_scenarios
   kinds/damper_characterization/characterization_report.cpp
   sim/cvode_integrator.cpp
   sim/compiled_kernels.cpp
+  sim/kinematic_reduction.cpp
+  sim/reduced_linear_solver.cpp
   sim/sparsity_pattern.cpp
   sim/grouped_jacobian.cpp
   io/result_file.cpp
@@ -89,7 +91,7 @@ target_include_directories(raildyn_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(raildyn_scenarios
   PUBLIC raildyn_damper raildyn_wheelrail raildyn_track raildyn_vehicle yaml-cpp::yaml-cpp fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE raildyn_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-          SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
+          SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu SUNDIALS::KLU
           SUNDIALS::sunnonlinsolfixedpoint hdf5::hdf5)
 target_compile_definitions(raildyn_scenarios PUBLIC RAILDYN_VERSION="${PROJECT_VERSION}")
 

@@ -18,6 +18,7 @@
 
 #include "scenarios/sim/compiled_kernels.hpp"
 #include "scenarios/sim/grouped_jacobian.hpp"
+#include "scenarios/sim/reduced_linear_solver.hpp"
 #include "scenarios/sim/sundials_compat.hpp"
 
 namespace raildyn::sim {
@@ -257,13 +258,20 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
     s.grouped->set_refresh_columns(system.fast_states());
     s.jac = SUNSparseMatrix(n, n, static_cast<sunindextype>(s.grouped->pattern().nonzeros()), CSC_MAT, s.ctx);
     install_compiled_sparse_kernels(s.jac);  // and the linear solver's saved copy, a clone
-    s.solver = SUNLinSol_KLU(s.y, s.jac, s.ctx);
-    if (!s.solver) throw std::runtime_error("SUNLinSol_KLU failed");
-    // AMD fill-reducing ordering (0), not SUNDIALS' default COLAMD (1): the vehicle's
-    // pattern is structurally symmetric (each coupling goes both ways), which AMD on
-    // A + Aᵀ suits. hs_emu hydraulic (bench/vehicle_bench, callgrind over the run):
-    // klu_l_refactor 3.95e9 -> 1.45e9 instructions, the whole run 16.4e9 -> 12.8e9.
-    s.check(SUNLinSol_KLUSetOrdering(s.solver, 0), "SUNLinSol_KLUSetOrdering");
+    if (const std::size_t k = system.kinematic_pairs(); k > 0) {
+      // q̇ = v eliminated before KLU (kinematic_reduction.hpp). hs_emu hydraulic
+      // (bench/vehicle_bench, callgrind over the run): KLU on 42 instead of 68 unknowns.
+      s.solver = make_reduced_linear_solver(s.ctx, k, &s.callback_exception);
+      if (!s.solver) throw std::runtime_error("make_reduced_linear_solver failed");
+    } else {
+      s.solver = SUNLinSol_KLU(s.y, s.jac, s.ctx);
+      if (!s.solver) throw std::runtime_error("SUNLinSol_KLU failed");
+      // AMD fill-reducing ordering (0), not SUNDIALS' default COLAMD (1): the vehicle's
+      // pattern is structurally symmetric (each coupling goes both ways), which AMD on
+      // A + Aᵀ suits. hs_emu hydraulic (bench/vehicle_bench, callgrind over the run):
+      // klu_l_refactor 3.95e9 -> 1.45e9 instructions, the whole run 16.4e9 -> 12.8e9.
+      s.check(SUNLinSol_KLUSetOrdering(s.solver, 0), "SUNLinSol_KLUSetOrdering");
+    }
     s.check(CVodeSetLinearSolver(s.mem, s.solver, s.jac), "CVodeSetLinearSolver");
     s.check(CVodeSetJacFn(s.mem, &Impl::jacobian), "CVodeSetJacFn");
     // A new Jacobian every 200 steps at most, not CVODE's 51: on hs_emu most Jacobians were

@@ -36,6 +36,10 @@ class OdeSystem {
   /// a failed Newton iteration the sparse path refreshes only their columns, the
   /// others every few hundred steps. Empty (the default): every refresh is full.
   virtual std::vector<std::size_t> fast_states() const { return {}; }
+  /// k > 0: the first k states are positions whose derivatives are exactly the next k
+  /// states (f_i = y_{k+i}, i < k). The BDF Newton solve then eliminates them
+  /// (kinematic_reduction.hpp). 0 (the default): no such structure.
+  virtual std::size_t kinematic_pairs() const { return 0; }
   /// Optional cheap path for the Jacobian columns of fast_states(). A system that can
   /// update f locally when only fast states change overrides both: after
   /// begin_fast_perturbations(t, y) returned true, rhs_fast_perturbed(y_p, f) gives

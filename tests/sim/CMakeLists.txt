@@ -12,3 +12,7 @@ raildyn_add_test(test_compiled_kernels
   SOURCES test_compiled_kernels.cpp
   LIBS raildyn_scenarios
   LABELS sim)
+raildyn_add_test(test_kinematic_reduction
+  SOURCES test_kinematic_reduction.cpp
+  LIBS raildyn_scenarios
+  LABELS sim)

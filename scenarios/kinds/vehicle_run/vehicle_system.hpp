@@ -42,6 +42,8 @@ class VehicleSystem final : public sim::OdeSystem {
     for (std::size_t i = model_.z_offset(); i < model_.size(); ++i) states.push_back(i);
     return states;
   }
+  /// q̇ = v: y = [q | v | z] (VehicleModel).
+  std::size_t kinematic_pairs() const override { return model_.num_q(); }
   /// Local path when every state-carrying element joins rigid bodies (yaw dampers between
   /// bogie frame and carbody): a perturbed damper state then re-evaluates that damper only.
   bool begin_fast_perturbations(double t, std::span<const double> y) const override;
