@@ -14,7 +14,9 @@ constexpr double kFlangeSideS = -0.025;
 }  // namespace
 
 ContactTables::ContactTables(const WheelRailParams& params, bool roll_in_rolling_radius, bool gauge_2d)
-    : grid_(params.lateral_grid), material_(params.material) {
+    : grid_(params.lateral_grid),
+      step_((grid_.last - grid_.first) / static_cast<double>(grid_.count - 1)),
+      material_(params.material) {
   wheelrail::ContactSearchOptions options = params.search;
   options.roll_in_rolling_radius = roll_in_rolling_radius;
   const wheelrail::ContactModel model(params.wheelset, params.track, options);
@@ -97,100 +99,135 @@ ContactTables::Table ContactTables::preprocess(const wheelrail::ContactTable& t)
   return out;
 }
 
-void ContactTables::sample_one(const Table& t, double y, ContactSample& out) const {
+ContactTables::Stencil ContactTables::stencil(double y) const {
   const auto n = static_cast<std::size_t>(grid_.count);
-  const double h = (grid_.last - grid_.first) / static_cast<double>(n - 1);
-  const double x = (y - grid_.first) / h;
-  const std::size_t k = std::min(static_cast<std::size_t>(std::max(0.0, std::floor(x))), n - 2);
-  const double u = x - static_cast<double>(k);
-  const double* v0 = &t.values[k * kColumns];
-  const double* v1 = &t.values[(k + 1) * kColumns];
-  const double* m0 = &t.slopes[k * kColumns];
-  const double* m1 = &t.slopes[(k + 1) * kColumns];
+  const double x = (y - grid_.first) / step_;
+  Stencil s;
+  s.k = std::min(static_cast<std::size_t>(std::max(0.0, std::floor(x))), n - 2);
+  const double u = x - static_cast<double>(s.k);
+  s.u = u;
   // Cubic Hermite basis on [0, 1] and its derivatives; with the spline's node slopes.
-  const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u;
-  const double h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
-  const double d00 = 6 * u * u - 6 * u, d10 = 3 * u * u - 4 * u + 1, d01 = -d00, d11 = 3 * u * u - 2 * u;
-  const double e00 = 12 * u - 6, e10 = 6 * u - 4, e01 = -e00, e11 = 6 * u - 2;
-  struct Value {
-    double f, df, d2f;
-  };
-  auto hermite = [&](std::size_t c) {
-    return Value{h00 * v0[c] + h10 * m0[c] + h01 * v1[c] + h11 * m1[c],
-                 (d00 * v0[c] + d10 * m0[c] + d01 * v1[c] + d11 * m1[c]) / h,
-                 (e00 * v0[c] + e10 * m0[c] + e01 * v1[c] + e11 * m1[c]) / (h * h)};
-  };
-  const Value roll = hermite(0), rise = hermite(1);
-  out.roll = roll.f;
-  out.roll_dy = roll.df;
-  out.roll_dyy = roll.d2f;
-  out.rise = rise.f;
-  out.rise_dy = rise.df;
-  out.rise_dyy = rise.d2f;
+  s.h00 = 2 * u * u * u - 3 * u * u + 1;
+  s.h10 = u * u * u - 2 * u * u + u;
+  s.h01 = -2 * u * u * u + 3 * u * u;
+  s.h11 = u * u * u - u * u;
+  s.d00 = 6 * u * u - 6 * u;
+  s.d10 = 3 * u * u - 4 * u + 1;
+  s.d01 = -s.d00;
+  s.d11 = 3 * u * u - 2 * u;
+  s.e00 = 12 * u - 6;
+  s.e10 = 6 * u - 4;
+  s.e01 = -s.e00;
+  s.e11 = 6 * u - 2;
   // C² step from 0 at u = 0 to 1 at u = 1 (value, slope and curvature continuous).
-  const double fade_in = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
-  for (std::size_t w = 0; w < 2; ++w) {
-    for (std::size_t s = 0; s < 2; ++s) {
-      const std::size_t q = w * 2 + s;
-      ContactPointSample& p = out.points[w][s];
-      const bool at0 = t.present[k * 4 + q], at1 = t.present[(k + 1) * 4 + q];
-      const double weight = at0 && at1 ? 1.0 : at1 ? fade_in : at0 ? 1.0 - fade_in : 0.0;
-      p.present = weight > 0.0;
-      if (!p.present) continue;
-      const std::size_t base = 2 + q * kPerPoint;
-      double* dst[kPerPoint] = {&p.gap, &p.y, &p.z, &p.rolling_radius, &p.contact_angle,
-                                &p.stiffness, &p.a_unit, &p.b_unit};
-      for (std::size_t c = 0; c < kPerPoint; ++c) {
-        const std::size_t col = base + c;
-        // Inside the run the spline; past its end the tangent at the row that has the point.
-        *dst[c] = at0 && at1 ? hermite(col).f : at0 ? v0[col] + m0[col] * u : v1[col] - m1[col] * (1.0 - u);
-      }
-      p.stiffness *= weight;
-    }
-  }
+  s.fade_in = u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+  return s;
 }
+
+ContactTables::Kinematics ContactTables::sample_kinematics(const Table& t, const Stencil& s) const {
+  const double* v0 = &t.values[s.k * kColumns];
+  const double* v1 = v0 + kColumns;
+  const double* m0 = &t.slopes[s.k * kColumns];
+  const double* m1 = m0 + kColumns;
+  Kinematics out;
+  for (std::size_t c = 0; c < 2; ++c) {  // roll, rise
+    out[3 * c] = s.h00 * v0[c] + s.h10 * m0[c] + s.h01 * v1[c] + s.h11 * m1[c];
+    out[3 * c + 1] = (s.d00 * v0[c] + s.d10 * m0[c] + s.d01 * v1[c] + s.d11 * m1[c]) / step_;
+    out[3 * c + 2] = (s.e00 * v0[c] + s.e10 * m0[c] + s.e01 * v1[c] + s.e11 * m1[c]) / (step_ * step_);
+  }
+  return out;
+}
+
+ContactTables::PointColumns ContactTables::sample_point(const Table& t, const Stencil& s, std::size_t q) const {
+  const bool at0 = t.present[s.k * 4 + q], at1 = t.present[(s.k + 1) * 4 + q];
+  PointColumns p;
+  p.weight = at0 && at1 ? 1.0 : at1 ? s.fade_in : at0 ? 1.0 - s.fade_in : 0.0;
+  if (!(p.weight > 0.0)) return p;
+  const std::size_t base = s.k * kColumns + 2 + q * kPerPoint;
+  const double* v0 = &t.values[base];
+  const double* v1 = v0 + kColumns;
+  const double* m0 = &t.slopes[base];
+  const double* m1 = m0 + kColumns;
+  // Inside the run the spline; past its end the tangent at the row that has the point.
+  // (One loop per case over the contiguous columns, so that the compiler vectorizes it.)
+  if (at0 && at1) {
+    for (std::size_t c = 0; c < kPerPoint; ++c) p.c[c] = s.h00 * v0[c] + s.h10 * m0[c] + s.h01 * v1[c] + s.h11 * m1[c];
+  } else if (at0) {
+    for (std::size_t c = 0; c < kPerPoint; ++c) p.c[c] = v0[c] + m0[c] * s.u;
+  } else {
+    for (std::size_t c = 0; c < kPerPoint; ++c) p.c[c] = v1[c] - m1[c] * (1.0 - s.u);
+  }
+  p.c[kStiffness] *= p.weight;
+  return p;
+}
+
+namespace {
+
+void set_kinematics(ContactSample& out, const std::array<double, 6>& k) {
+  out.roll = k[0];
+  out.roll_dy = k[1];
+  out.roll_dyy = k[2];
+  out.rise = k[3];
+  out.rise_dy = k[4];
+  out.rise_dyy = k[5];
+}
+
+/// A present point from its 8 columns c, in the table's order (preprocess).
+void set_point(ContactPointSample& p, const double* c) {
+  p.present = true;
+  p.gap = c[0];
+  p.y = c[1];
+  p.z = c[2];
+  p.rolling_radius = c[3];
+  p.contact_angle = c[4];
+  p.stiffness = c[5];
+  p.a_unit = c[6];
+  p.b_unit = c[7];
+}
+
+}  // namespace
 
 bool ContactTables::sample(double y_rel, double gauge_deviation, ContactSample& out) const {
   if (!(y_rel >= grid_.first && y_rel <= grid_.last)) return false;
-  if (tables_.size() == 1) {
-    sample_one(tables_.front(), y_rel, out);
+  const bool one_d = tables_.size() == 1;
+  if (!one_d && !(gauge_deviation >= gauge_min() && gauge_deviation <= gauge_max())) return false;
+  const Stencil s = stencil(y_rel);
+  if (one_d) {
+    const Table& t = tables_.front();
+    set_kinematics(out, sample_kinematics(t, s));
+    for (std::size_t q = 0; q < 4; ++q) {
+      const PointColumns c = sample_point(t, s, q);
+      ContactPointSample& p = out.points[q / 2][q % 2];
+      p.present = c.weight > 0.0;
+      if (p.present) set_point(p, c.c.data());
+    }
     return true;
   }
-  if (!(gauge_deviation >= gauge_min() && gauge_deviation <= gauge_max())) return false;
+  // Linear in the gauge deviation between the two bracketing tables.
   std::size_t j = 0;
   while (j + 2 < tables_.size() && gauge_deviation > tables_[j + 1].gauge) ++j;
-  const double w = (gauge_deviation - tables_[j].gauge) / (tables_[j + 1].gauge - tables_[j].gauge);
-  ContactSample a, b;
-  sample_one(tables_[j], y_rel, a);
-  sample_one(tables_[j + 1], y_rel, b);
+  const Table &ta = tables_[j], &tb = tables_[j + 1];
+  const double w = (gauge_deviation - ta.gauge) / (tb.gauge - ta.gauge);
   auto mix = [w](double p, double q) { return (1.0 - w) * p + w * q; };
-  out.roll = mix(a.roll, b.roll);
-  out.roll_dy = mix(a.roll_dy, b.roll_dy);
-  out.roll_dyy = mix(a.roll_dyy, b.roll_dyy);
-  out.rise = mix(a.rise, b.rise);
-  out.rise_dy = mix(a.rise_dy, b.rise_dy);
-  out.rise_dyy = mix(a.rise_dyy, b.rise_dyy);
-  for (std::size_t side = 0; side < 2; ++side) {
-    for (std::size_t s = 0; s < 2; ++s) {
-      const ContactPointSample &pa = a.points[side][s], &pb = b.points[side][s];
-      ContactPointSample& p = out.points[side][s];
-      p.present = pa.present || pb.present;
-      if (!p.present) continue;
-      if (!(pa.present && pb.present)) {  // in one gauge table only: its columns, its stiffness faded
-        p = pa.present ? pa : pb;
-        p.stiffness = pa.present ? mix(pa.stiffness, 0.0) : mix(0.0, pb.stiffness);
-        if (!(p.stiffness > 0.0)) p.present = false;
-        continue;
-      }
-      p.gap = mix(pa.gap, pb.gap);
-      p.y = mix(pa.y, pb.y);
-      p.z = mix(pa.z, pb.z);
-      p.rolling_radius = mix(pa.rolling_radius, pb.rolling_radius);
-      p.contact_angle = mix(pa.contact_angle, pb.contact_angle);
-      p.stiffness = mix(pa.stiffness, pb.stiffness);
-      p.a_unit = mix(pa.a_unit, pb.a_unit);
-      p.b_unit = mix(pa.b_unit, pb.b_unit);
+  const Kinematics ka = sample_kinematics(ta, s), kb = sample_kinematics(tb, s);
+  Kinematics k;
+  for (std::size_t i = 0; i < k.size(); ++i) k[i] = mix(ka[i], kb[i]);
+  set_kinematics(out, k);
+  for (std::size_t q = 0; q < 4; ++q) {
+    const PointColumns a = sample_point(ta, s, q), b = sample_point(tb, s, q);
+    const bool in_a = a.weight > 0.0, in_b = b.weight > 0.0;
+    ContactPointSample& p = out.points[q / 2][q % 2];
+    p.present = in_a || in_b;
+    if (!p.present) continue;
+    if (!(in_a && in_b)) {  // in one gauge table only: its columns, its stiffness faded
+      set_point(p, in_a ? a.c.data() : b.c.data());
+      p.stiffness = in_a ? mix(a.c[kStiffness], 0.0) : mix(0.0, b.c[kStiffness]);
+      if (!(p.stiffness > 0.0)) p.present = false;
+      continue;
     }
+    std::array<double, kPerPoint> c;
+    for (std::size_t i = 0; i < kPerPoint; ++i) c[i] = mix(a.c[i], b.c[i]);
+    set_point(p, c.data());
   }
   return true;
 }

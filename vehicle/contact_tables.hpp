@@ -95,16 +95,39 @@ class ContactTables {
  private:
   static constexpr std::size_t kPerPoint = 8;
   static constexpr std::size_t kColumns = 2 + 4 * kPerPoint;
+  static constexpr std::size_t kStiffness = 5;  // a point's stiffness column (preprocess)
   struct Table {
     double gauge = 0.0;
     std::vector<double> values;  // rows × kColumns
     std::vector<double> slopes;  // rows × kColumns: spline node slopes per grid step
     std::vector<unsigned char> present;  // rows × 4 (wheel*2 + slot)
   };
+  /// Where y falls in the lateral grid, and the cubic Hermite basis there: the same
+  /// for every gauge table (one grid), so computed once per sample.
+  struct Stencil {
+    std::size_t k = 0;             // interval [k, k + 1] of the grid
+    double u = 0.0;                // position in it [-], 0..1
+    double h00 = 0, h10 = 0, h01 = 0, h11 = 0;  // value weights of v_k, m_k, v_k+1, m_k+1
+    double d00 = 0, d10 = 0, d01 = 0, d11 = 0;  // their d/du
+    double e00 = 0, e10 = 0, e01 = 0, e11 = 0;  // their d²/du²
+    double fade_in = 0.0;          // C² step 0 -> 1 over the interval [-]
+  };
+  /// One point's columns (gap ... b_unit) at the stencil and its stiffness fade
+  /// weight [-] (0: absent); the columns are set only when the weight is > 0.
+  struct PointColumns {
+    double weight = 0.0;
+    std::array<double, kPerPoint> c{};
+  };
   Table preprocess(const wheelrail::ContactTable& t);
-  void sample_one(const Table& t, double y, ContactSample& out) const;
+  Stencil stencil(double y) const;
+  /// Roll, d/dy, d²/dy², rise, d/dy, d²/dy² from one table (units of ContactSample).
+  using Kinematics = std::array<double, 6>;
+  Kinematics sample_kinematics(const Table& t, const Stencil& s) const;
+  /// Point slot q (wheel * 2 + slot) of one table.
+  PointColumns sample_point(const Table& t, const Stencil& s, std::size_t q) const;
 
   wheelrail::Grid grid_;
+  double step_ = 0.0;  // lateral grid spacing [m], precomputed at construction
   std::vector<Table> tables_;  // by increasing gauge deviation
   wheelrail::ContactTable nominal_;
   wheelrail::ElasticMaterial material_;

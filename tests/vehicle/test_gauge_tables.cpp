@@ -4,6 +4,8 @@
 // contact search (S1002 on 60E1 1:40, hs_emu's back-to-back 1353 mm).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "builders.hpp"
 #include "vehicle/contact_tables.hpp"
 
@@ -66,4 +68,53 @@ TEST(GaugeTables, BetweenNodesTheTableInterpolatesTheGauge) {
     EXPECT_NEAR(a.points[0][0].rolling_radius, b.points[0][0].rolling_radius, 2e-6) << "y = " << y;
     EXPECT_NEAR(a.points[1][0].rolling_radius, b.points[1][0].rolling_radius, 2e-6) << "y = " << y;
   }
+}
+
+// Between two gauge nodes every column is the linear blend of the samples at the nodes
+// (the straightforward formula, checked against ContactTables::sample, which shares the
+// lateral interpolation between the two tables): a point present at both nodes blends
+// every column, a point at one node only keeps that node's columns with its stiffness
+// faded, (1 − w) K or w K. Positions on the tread, where the second point appears and
+// fades in (|y| about 3.4 mm), and on the flange.
+TEST(GaugeTables, BetweenNodesEveryColumnIsTheBlendOfTheNodes) {
+  const WheelRailParams params = setup(1.435);
+  const ContactTables tables(params, true, true);
+  const double g0 = params.gauge_grid.at(3), g1 = params.gauge_grid.at(4);  // 0.5 and 1 mm
+  auto near = [](double got, double want) { return std::abs(got - want) <= 1e-12 * std::abs(want) + 1e-300; };
+  int one_table_only = 0;
+  for (const double w : {0.2, 0.7}) {
+    const double g = g0 + w * (g1 - g0);
+    for (double y = -7.9e-3; y < 7.9e-3; y += 0.0373e-3) {
+      ContactSample a, b, s;
+      ASSERT_TRUE(tables.sample(y, g0, a));
+      ASSERT_TRUE(tables.sample(y, g1, b));
+      ASSERT_TRUE(tables.sample(y, g, s));
+      auto mix = [w](double p, double q) { return (1.0 - w) * p + w * q; };
+      EXPECT_TRUE(near(s.roll, mix(a.roll, b.roll))) << "y = " << y;
+      EXPECT_TRUE(near(s.roll_dy, mix(a.roll_dy, b.roll_dy))) << "y = " << y;
+      EXPECT_TRUE(near(s.roll_dyy, mix(a.roll_dyy, b.roll_dyy))) << "y = " << y;
+      EXPECT_TRUE(near(s.rise, mix(a.rise, b.rise))) << "y = " << y;
+      EXPECT_TRUE(near(s.rise_dy, mix(a.rise_dy, b.rise_dy))) << "y = " << y;
+      EXPECT_TRUE(near(s.rise_dyy, mix(a.rise_dyy, b.rise_dyy))) << "y = " << y;
+      for (std::size_t q = 0; q < 4; ++q) {
+        const ContactPointSample &pa = a.points[q / 2][q % 2], &pb = b.points[q / 2][q % 2];
+        const ContactPointSample& p = s.points[q / 2][q % 2];
+        ASSERT_EQ(p.present, pa.present || pb.present) << "y = " << y << ", point " << q;
+        if (!p.present) continue;
+        const bool both = pa.present && pb.present;
+        one_table_only += both ? 0 : 1;
+        auto col = [&](double ContactPointSample::*c) { return both ? mix(pa.*c, pb.*c) : pa.present ? pa.*c : pb.*c; };
+        EXPECT_TRUE(near(p.gap, col(&ContactPointSample::gap))) << "y = " << y << ", point " << q;
+        EXPECT_TRUE(near(p.y, col(&ContactPointSample::y))) << "y = " << y << ", point " << q;
+        EXPECT_TRUE(near(p.z, col(&ContactPointSample::z))) << "y = " << y << ", point " << q;
+        EXPECT_TRUE(near(p.rolling_radius, col(&ContactPointSample::rolling_radius))) << "y = " << y;
+        EXPECT_TRUE(near(p.contact_angle, col(&ContactPointSample::contact_angle))) << "y = " << y;
+        EXPECT_TRUE(near(p.a_unit, col(&ContactPointSample::a_unit))) << "y = " << y << ", point " << q;
+        EXPECT_TRUE(near(p.b_unit, col(&ContactPointSample::b_unit))) << "y = " << y << ", point " << q;
+        const double k = both ? mix(pa.stiffness, pb.stiffness) : pa.present ? mix(pa.stiffness, 0.0) : mix(0.0, pb.stiffness);
+        EXPECT_TRUE(near(p.stiffness, k)) << "y = " << y << ", point " << q;
+      }
+    }
+  }
+  EXPECT_GT(one_table_only, 0);  // the positions include points in one gauge table only
 }
