@@ -3,11 +3,35 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace raildyn::vehicle {
 
 namespace {
+
+/// x^(1/3) for x > 0: the Hertz semi-axes a = a_unit N^(1/3) [m] of every loaded point in
+/// every load pass, and the approach (N/K)^(2/3) [m] of load_shares. glibc's cbrt (with its
+/// frexp and ldexp) took 126 instructions a call, 5 % of a right-hand side's; this takes
+/// about 30. A first guess from the bit pattern (the exponent divided by three, within
+/// 3.2 %), two Halley steps (cubic convergence: 4e-5, then below 1e-13) and a final Newton
+/// step written as a correction: within 0.74 ulp of the exact cube root over 2e7 random x
+/// in [2^-40, 2^40] (long double reference; glibc's cbrt is not correctly rounded either).
+/// Zero, subnormal, huge and non-finite x go to std::cbrt. Checked against std::cbrt
+/// through the semi-axes in test_flange_load_sharing.
+double cube_root(double x) {
+  if (!(x >= 0x1p-1000 && x <= 0x1p1000)) return std::cbrt(x);
+  // Two thirds of the exponent bias (1023 << 52: 0x2AA0...), lowered so that the guess's
+  // relative error, linear in the mantissa, is balanced over [1, 8): at most 3.2 %.
+  constexpr std::uint64_t kGuessOffset = 0x2A9F7893782DA1CEull;
+  const double y0 = std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) / 3 + kGuessOffset);
+  const double t0 = y0 * y0 * y0;
+  const double y1 = y0 * (t0 + 2.0 * x) / (2.0 * t0 + x);
+  const double t1 = y1 * y1 * y1;
+  const double y2 = y1 * (t1 + 2.0 * x) / (2.0 * t1 + x);
+  return y2 - (y2 - x / (y2 * y2)) / 3.0;
+}
 
 /// Shares of a wheel load N [N] > 0 between its points (elastic sharing, see the header).
 std::array<double, 2> load_shares(const std::array<ContactPointSample, 2>& pts, double load) {
@@ -23,7 +47,10 @@ std::array<double, 2> load_shares(const std::array<ContactPointSample, 2>& pts, 
   // Start from the point that alone carries N at the smaller approach d_p = g_p + (N/K_p)^(2/3):
   // the lowest one unless its stiffness is faded (ContactTables), and f(d) >= 0 there.
   std::array<double, 2> alone{};
-  for (std::size_t p = 0; p < 2; ++p) alone[p] = pts[p].gap + std::pow(load / pts[p].stiffness, 2.0 / 3.0);
+  for (std::size_t p = 0; p < 2; ++p) {
+    const double c = cube_root(load / pts[p].stiffness);
+    alone[p] = pts[p].gap + c * c;
+  }
   const std::size_t r = alone[0] <= alone[1] ? 0 : 1, o = 1 - r;
   share[r] = 1.0;
   const double g0 = pts[r].gap, k0 = pts[r].stiffness, g1 = pts[o].gap, k1 = pts[o].stiffness;
@@ -116,7 +143,7 @@ void wheelset_contact(const WheelsetContactSetup& setup, const WheelsetState& st
           r.a = r.b = 0.0;
           const double np = load[w] * share[w][p];
           if (!s.present || setup.fixed || !(np > 0.0) || law == nullptr) continue;
-          const double c = std::cbrt(np);
+          const double c = cube_root(np);
           r.a = s.a_unit * c;
           r.b = s.b_unit * c;
           r.creep = law->evaluate({r.creepage.longitudinal, r.creepage.lateral, r.creepage.spin, np, r.a, r.b, speed});

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string_view>
+#include <vector>
 
 #include "vehicle/wheelset_contact.hpp"
 
@@ -114,4 +116,53 @@ TEST(FlangeLoadSharing, AClearFlangeCarriesNoLoad) {
   wheelset_contact(setup, st, sample, applied, 50.0, 50.0 / 0.43, 0.0, nullptr, r);
   EXPECT_EQ(r.wheels[0].points[1].normal_load, 0.0);
   EXPECT_NEAR(r.wheels[0].points[0].normal_load, r.wheels[0].Q / std::cos(0.03), 1e-9 * 137.5e3);
+}
+
+namespace {
+
+/// A creep law that records what the contact evaluation passes it and returns no force.
+class RecordingLaw final : public wheelrail::CreepLaw {
+ public:
+  mutable std::vector<wheelrail::CreepInput> inputs;
+  wheelrail::CreepForce evaluate(const wheelrail::CreepInput& in) const override {
+    inputs.push_back(in);
+    return {};
+  }
+  std::string_view type() const override { return "recording"; }
+};
+
+}  // namespace
+
+// The Hertz semi-axes passed to the creep law are a = a_unit N^(1/3), b = b_unit N^(1/3)
+// with N that point's load: wheelset_contact's own cube root (not glibc's cbrt) against
+// std::cbrt, to 1e-15, over wheel loads from 10 N to 10 MN on one and two points.
+TEST(FlangeLoadSharing, SemiAxesAreTheUnitOnesTimesTheCubeRootOfTheLoad) {
+  WheelsetContactSetup setup;
+  setup.mass = 1850.0;
+  setup.inertia = {967.0, 123.0, 967.0};
+  WheelsetState st;
+  st.axle_height = 0.43;
+  st.y_dot = 0.01;
+  ContactSample sample = two_point_sample();
+  sample.points[0][0].a_unit = 1.3e-4;
+  sample.points[0][1].b_unit = 0.7e-4;
+  const RecordingLaw law;
+  std::size_t checked = 0;
+  for (double w = 20.0; w < 2e7; w *= 1.37) {
+    Vector6 applied = Vector6::Zero();
+    applied[1] = 0.2 * w;
+    applied[2] = -w;
+    law.inputs.clear();
+    WheelsetResult r;
+    wheelset_contact(setup, st, sample, applied, 50.0, 50.0 / 0.43, 0.0, &law, r);
+    for (const wheelrail::CreepInput& in : law.inputs) {
+      const double c = std::cbrt(in.normal_load);
+      const bool found = std::abs(in.a - 1.3e-4 * c) <= 1e-15 * in.a || std::abs(in.a - 1e-4 * c) <= 1e-15 * in.a;
+      EXPECT_TRUE(found) << "N = " << in.normal_load << ", a = " << in.a;
+      const bool found_b = std::abs(in.b - 0.7e-4 * c) <= 1e-15 * in.b || std::abs(in.b - 1e-4 * c) <= 1e-15 * in.b;
+      EXPECT_TRUE(found_b) << "N = " << in.normal_load << ", b = " << in.b;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100u);
 }
