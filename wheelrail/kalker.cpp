@@ -82,7 +82,7 @@ KalkerCoefficients KalkerTable::at(double a_over_b) const {
   // Position in the 19 rows: rows 0..9 at a/b = 0.1..1, rows 9..18 at b/a = 1..0.1.
   const double x = (a_over_b <= 1.0) ? 10.0 * a_over_b - 1.0 : 9.0 + 10.0 * (1.0 - 1.0 / a_over_b);
   const double xc = std::min(std::max(x, 0.0), 18.0);
-  const auto i = static_cast<std::size_t>(std::min(std::floor(xc), 17.0));
+  const auto i = std::min(static_cast<std::size_t>(xc), std::size_t{17});  // xc >= 0: truncation is floor
   const double t = xc - static_cast<double>(i);
   const KalkerCoefficients& r0 = rows_[i];
   const KalkerCoefficients& r1 = rows_[i + 1];
