@@ -99,11 +99,12 @@ ContactTables::Table ContactTables::preprocess(const wheelrail::ContactTable& t)
   return out;
 }
 
-ContactTables::Stencil ContactTables::stencil(double y) const {
+inline ContactTables::Stencil ContactTables::stencil(double y) const {
   const auto n = static_cast<std::size_t>(grid_.count);
   const double x = (y - grid_.first) / step_;
   Stencil s;
-  s.k = std::min(static_cast<std::size_t>(std::max(0.0, std::floor(x))), n - 2);
+  // x >= 0 (sample checks y against the grid): truncation is floor.
+  s.k = std::min(static_cast<std::size_t>(x), n - 2);
   const double u = x - static_cast<double>(s.k);
   s.u = u;
   // Cubic Hermite basis on [0, 1] and its derivatives; with the spline's node slopes.
@@ -124,7 +125,7 @@ ContactTables::Stencil ContactTables::stencil(double y) const {
   return s;
 }
 
-ContactTables::Kinematics ContactTables::sample_kinematics(const Table& t, const Stencil& s) const {
+inline ContactTables::Kinematics ContactTables::sample_kinematics(const Table& t, const Stencil& s) const {
   const double* v0 = &t.values[s.k * kColumns];
   const double* v1 = v0 + kColumns;
   const double* m0 = &t.slopes[s.k * kColumns];
@@ -138,7 +139,7 @@ ContactTables::Kinematics ContactTables::sample_kinematics(const Table& t, const
   return out;
 }
 
-ContactTables::PointColumns ContactTables::sample_point(const Table& t, const Stencil& s, std::size_t q) const {
+inline ContactTables::PointColumns ContactTables::sample_point(const Table& t, const Stencil& s, std::size_t q) const {
   const bool at0 = t.present[s.k * 4 + q], at1 = t.present[(s.k + 1) * 4 + q];
   PointColumns p;
   p.weight = at0 && at1 ? 1.0 : at1 ? s.fade_in : at0 ? 1.0 - s.fade_in : 0.0;

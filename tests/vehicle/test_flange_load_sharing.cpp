@@ -135,7 +135,7 @@ class RecordingLaw final : public wheelrail::CreepLaw {
 
 // The Hertz semi-axes passed to the creep law are a = a_unit N^(1/3), b = b_unit N^(1/3)
 // with N that point's load: wheelset_contact's own cube root (not glibc's cbrt) against
-// std::cbrt, to 1e-15, over wheel loads from 10 N to 10 MN on one and two points.
+// std::cbrt, to 1e-15, over wheel loads from 20 N to 20 MN on one and two points.
 TEST(FlangeLoadSharing, SemiAxesAreTheUnitOnesTimesTheCubeRootOfTheLoad) {
   WheelsetContactSetup setup;
   setup.mass = 1850.0;
