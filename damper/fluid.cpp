@@ -157,6 +157,22 @@ double FluidAtTemperature::density(double pressure) const {
   return rho_vap_ * std::pow(p / p_vap_, 1.0 / n_);  // eq. (34)
 }
 
+double FluidAtTemperature::bulk_modulus(double pressure) const {
+  if (!air_release_) return liquid_bulk_modulus_;
+  const double p = std::max(pressure, kMinPressure);
+  switch (region(p)) {
+    case FluidRegion::dissolved:
+      return liquid_bulk_modulus_;  // eq. (24)
+    case FluidRegion::release: {
+      const ReleaseVolumes v = release_volumes(p);
+      return -(v.liquid + v.entrained) / v.dvdp;  // eq. (32)
+    }
+    case FluidRegion::vapour:
+      break;
+  }
+  return n_ * p;  // eq. (35)
+}
+
 FluidProperties FluidAtTemperature::properties(double pressure) const {
   FluidProperties out;
   if (!air_release_) {

@@ -40,6 +40,9 @@ class FluidAtTemperature {
   double density(double pressure) const;
   /// Every property at absolute pressure P [Pa].
   FluidProperties properties(double pressure) const;
+  /// properties(P).bulk_modulus [Pa] alone at absolute pressure P [Pa], bit for bit,
+  /// without the density's exp in region I (where B = B_l).
+  double bulk_modulus(double pressure) const;
   /// Inverse of density(): absolute pressure [Pa] at density ρ [kg/m³] > 0.
   /// Analytic in regions I and III, safeguarded Newton/bisection in region II.
   double pressure(double density) const;

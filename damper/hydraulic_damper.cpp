@@ -458,10 +458,12 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
     signals[2] = p_res;
   }
   if (domain != Domain::ok) return {std::isfinite(force_hydraulic) ? force_hydraulic : 0.0, false};
-  const FluidProperties chamber_reb = fluid->properties(p_reb);
-  const FluidProperties chamber_com = fluid->properties(p_com);
-  const double rho_reb = masses ? state.rho_reb : chamber_reb.density;
-  const double rho_com = masses ? state.rho_com : chamber_com.density;
+  // The chambers need B and, in the pressures mode, ρ; the masses mode has ρ = m/V from
+  // read_state, and B alone costs no exp in region I (the signals get every property below).
+  const double bulk_reb = fluid->bulk_modulus(p_reb);
+  const double bulk_com = fluid->bulk_modulus(p_com);
+  const double rho_reb = masses ? state.rho_reb : fluid->density(p_reb);
+  const double rho_com = masses ? state.rho_com : fluid->density(p_com);
   const double air_volume =
       masses ? state.air_volume : air_volume_0_ * std::pow(air_pressure_0_ / p_res, 1.0 / n_bag);
 
@@ -513,8 +515,8 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
   const double air_volume_rate = -mdot_to_reservoir / reservoir_density_;
 
   // dP/dt = B/(ρV) (ṁ − ρ dV/dt), with dV_reb/dt = −A_a v_p and dV_com/dt = A_p v_p.
-  const double gain_reb = chamber_reb.bulk_modulus / (rho_reb * volume_reb);
-  const double gain_com = chamber_com.bulk_modulus / (rho_com * volume_com);
+  const double gain_reb = bulk_reb / (rho_reb * volume_reb);
+  const double gain_com = bulk_com / (rho_com * volume_com);
 
   // Piston velocity relative to the tube and the friction on it (spec 5.1).
   const bool friction = params_.friction.enabled;
@@ -537,8 +539,8 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
       const double tau = joints.constraint_time_constant;
       const double a0 =
           annulus_area_ * gain_reb * mdot_reb - piston_area_ * gain_com * mdot_com;
-      const double a1 = annulus_area_ * annulus_area_ * chamber_reb.bulk_modulus / volume_reb +
-                        piston_area_ * piston_area_ * chamber_com.bulk_modulus / volume_com;
+      const double a1 = annulus_area_ * annulus_area_ * bulk_reb / volume_reb +
+                        piston_area_ * piston_area_ * bulk_com / volume_com;
       alpha = tau * (joints.stiffness * input.stroke_rate - a0) + spring_minus_hydraulic;
       beta = tau * (joints.stiffness + a1);
     }
@@ -576,8 +578,8 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
   }
 
   if (!signals.empty()) {
-    write_chamber(signals, 0, chamber_reb);
-    write_chamber(signals, 1, chamber_com);
+    write_chamber(signals, 0, fluid->properties(p_reb));
+    write_chamber(signals, 1, fluid->properties(p_com));
     write_chamber(signals, 2, fluid->properties(p_res));
     write_path(signals, kOrifice1, q1);
     write_path(signals, kOrifice2, q2);

@@ -84,6 +84,22 @@ void expect_consistent_bulk_modulus(const FluidParams& params) {
     EXPECT_NEAR(f.properties(p).bulk_modulus, central_bulk_modulus(f, p),
                 1e-6 * f.properties(p).bulk_modulus)
         << "P = " << p << " Pa";
+    // bulk_modulus() alone, the damper's chamber B: the same law, so bit for bit.
+    EXPECT_NEAR(f.bulk_modulus(p), central_bulk_modulus(f, p), 1e-6 * f.bulk_modulus(p)) << "P = " << p << " Pa";
+    EXPECT_EQ(f.bulk_modulus(p), f.properties(p).bulk_modulus) << "P = " << p << " Pa";
+  }
+}
+
+TEST(Fluid, BulkModulusAloneEqualsThePropertiesOneAtEveryPressure) {
+  // Also below 1 Pa (evaluated at 1 Pa) and without air release (B_l everywhere).
+  FluidParams pure;
+  pure.air_release = false;
+  for (const FluidParams& params : {FluidParams{}, pure}) {
+    const FluidAtTemperature f = Fluid(params).at(kRoomTemperature);
+    std::vector<double> pressures = kRegionPressures;
+    pressures.insert(pressures.end(), {101325.0, 2000.0, 1.0, 0.0, -1e5});
+    for (double p : pressures)
+      EXPECT_EQ(f.bulk_modulus(p), f.properties(p).bulk_modulus) << "P = " << p << " Pa";
   }
 }
 
