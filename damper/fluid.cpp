@@ -108,7 +108,9 @@ FluidAtTemperature::FluidAtTemperature(const FluidParams& params, double tempera
   fluid_mass_ = params.liquid_density + params.gas_density * gas_volume_0;        // eq. (19)
   gas_coefficient_ = gas_volume_0 * (temperature / kZeroCelsius) *
                      std::pow(kAtmosphericPressure, 1.0 / n_);  // eqs. (27)-(28)
-  rho_sat_ = fluid_mass_ / liquid_volume(p_sat_);                // eq. (23) at P_sat
+  liquid_volume_sat_ = liquid_volume(p_sat_);
+  gas_pressure_sat_ = gas_coefficient_ * std::pow(p_sat_, 1.0 - 1.0 / n_);
+  rho_sat_ = fluid_mass_ / liquid_volume_sat_;                   // eq. (23) at P_sat
   const ReleaseVolumes at_vap = release_volumes(p_vap_);
   rho_vap_ = fluid_mass_ / (at_vap.liquid + at_vap.entrained);  // eq. (33)
 }
@@ -222,11 +224,10 @@ double FluidAtTemperature::pressure(double density) const {
 double FluidAtTemperature::release_pressure(double density) const {
   const double target = fluid_mass_ / density;  // mixture volume per unit liquid volume
   // Initial guess: exact for the linear law, n = 1 and V_liq frozen at P_sat.
-  const double excess = std::max(target - liquid_volume(p_sat_), 0.0);
-  const double c = gas_coefficient_ * std::pow(p_sat_, 1.0 - 1.0 / n_);  // V_g(P_sat)·P_sat
+  const double excess = std::max(target - liquid_volume_sat_, 0.0);
   double lo = p_vap_;
   double hi = p_sat_;
-  double p = std::clamp(c * p_sat_ / (c + release_range_ * excess), lo, hi);
+  double p = std::clamp(gas_pressure_sat_ * p_sat_ / (gas_pressure_sat_ + release_range_ * excess), lo, hi);
   // V(P) is strictly decreasing; keep a bracket [lo, hi] and bisect when Newton leaves it.
   for (int iteration = 0; iteration < 100; ++iteration) {
     const ReleaseVolumes v = release_volumes(p);

@@ -80,6 +80,10 @@ class FluidAtTemperature {
   double mu_gas_ = 0.0;               // [Pa·s]
   double rho_sat_ = 0.0;              // [kg/m³]
   double rho_vap_ = 0.0;              // [kg/m³]
+  // Precomputed for release_pressure's first guess (constants of T; an exp and a pow
+  // per call otherwise):
+  double liquid_volume_sat_ = 0.0;    // V_liq(P_sat) [-]
+  double gas_pressure_sat_ = 0.0;     // V_g(P_sat)·P_sat [Pa]
 };
 
 /// Temperature-independent part of the fluid model: validated parameters,
