@@ -40,6 +40,9 @@ class FluidAtTemperature {
   double density(double pressure) const;
   /// Every property at absolute pressure P [Pa].
   FluidProperties properties(double pressure) const;
+  /// properties(P).bulk_modulus [Pa] alone at absolute pressure P [Pa], bit for bit,
+  /// without the density's exp in region I (where B = B_l).
+  double bulk_modulus(double pressure) const;
   /// Inverse of density(): absolute pressure [Pa] at density ρ [kg/m³] > 0.
   /// Analytic in regions I and III, safeguarded Newton/bisection in region II.
   double pressure(double density) const;
@@ -77,6 +80,10 @@ class FluidAtTemperature {
   double mu_gas_ = 0.0;               // [Pa·s]
   double rho_sat_ = 0.0;              // [kg/m³]
   double rho_vap_ = 0.0;              // [kg/m³]
+  // Precomputed for release_pressure's first guess (constants of T; an exp and a pow
+  // per call otherwise):
+  double liquid_volume_sat_ = 0.0;    // V_liq(P_sat) [-]
+  double gas_pressure_sat_ = 0.0;     // V_g(P_sat)·P_sat [Pa]
 };
 
 /// Temperature-independent part of the fluid model: validated parameters,
