@@ -70,11 +70,11 @@ TEST(FlangeLoadSharing, TreadAndFlangeLoadsBalanceTheWheelLoadAndLateralForce) {
   // (kLoadIterations = 2 fixed passes, wheelset_contact.hpp), so its flange load is within
   // 2 % of this, not exact (here 1.1 %: the flange's roll arm moves the wheel load by ~1 %
   // from pass to pass).
-  const double k = 7e10, gap = 2e-5, n = tread.normal_load + flange.normal_load;
-  double lo = gap, hi = std::cbrt(std::pow(n / k, 2.0));
+  const double k = 7e10, gap = 2e-5, total = tread.normal_load + flange.normal_load;
+  double lo = gap, hi = std::cbrt(std::pow(total / k, 2.0));
   for (int i = 0; i < 200; ++i) {
     const double d = 0.5 * (lo + hi);
-    (k * std::pow(d, 1.5) + k * std::pow(d - gap, 1.5) > n ? hi : lo) = d;
+    (k * std::pow(d, 1.5) + k * std::pow(d - gap, 1.5) > total ? hi : lo) = d;
   }
   const double flange_expected = k * std::pow(0.5 * (lo + hi) - gap, 1.5);
   EXPECT_NEAR(flange.normal_load, flange_expected, 0.02 * flange_expected);
