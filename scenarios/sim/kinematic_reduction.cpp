@@ -10,30 +10,21 @@
 
 namespace raildyn::sim {
 
-namespace {
-
-/// One entry of A in the rows r >= k, and where it goes in S: direct (a column of v
-/// or rest) or times γ (a q column, moved onto its v column).
-struct Scatter {
-  std::size_t a_index;  // into A's values
-  std::size_t s_index;  // into S's values
-  bool times_gamma;
-};
-
-}  // namespace
-
 struct KinematicReduction::Impl {
   std::size_t k;
-  std::size_t m = 0;                        // n − k
-  std::vector<long> a_column_start, a_rows; // A's pattern the reduction was built for
-  std::vector<long> s_column_start, s_rows; // S, CSC, m × m
+  std::size_t m = 0;                         // n − k
+  std::vector<long> a_column_start, a_rows;  // A's pattern the reduction was built for
+  // Where the first k rows' entries sit in A's values: the diagonal, the rate entry, any other.
+  std::vector<std::size_t> diagonal_at, rate_at, other_at;
+  std::string pattern_error;                 // a first-k row without its diagonal or rate entry
+  std::vector<long> s_column_start, s_rows;  // S, CSC, m × m
   std::vector<double> s_values;
-  std::vector<Scatter> scatter;
-  // A's q-column entries in the rows r >= k: (a_index, reduced row, q column) for b_r − A_rq b_q.
-  struct Coupling {
-    std::size_t a_index, row, column;
-  };
-  std::vector<Coupling> q_couplings;
+  // S = A_rr + γ A_rq P as (A index, S index) pairs: taken as they are, and times γ.
+  std::vector<std::pair<std::size_t, std::size_t>> direct, times_gamma;
+  // A_rq by q column (CSC over the k q columns, reduced rows), values copied at each setup:
+  // the solve's b_r − A_rq b_q reads them contiguously.
+  std::vector<std::size_t> q_column_start, q_rows, q_at;
+  std::vector<double> q_values;
   std::vector<double> work;  // reduced right-hand side / solution, m
   double gamma = 0.0;
   klu_l_common common{};
@@ -55,31 +46,23 @@ struct KinematicReduction::Impl {
            std::equal(a.rows.begin(), a.rows.end(), a_rows.begin(), a_rows.end());
   }
 
-  // The first k rows must be [I  −γI  0] with one γ. Returns the reason if not.
+  // The first k rows' values must be [I  −γI  0] with one γ. Returns the reason if not.
   std::string check_kinematic_rows(const CscView& a) {
-    const std::size_t n = a.n;
-    bool have_gamma = false;
-    std::vector<int> seen(k, 0);
-    for (std::size_t c = 0; c < n; ++c)
-      for (auto p = static_cast<std::size_t>(a.column_start[c]); p < static_cast<std::size_t>(a.column_start[c + 1]);
-           ++p) {
-        const auto r = static_cast<std::size_t>(a.rows[p]);
-        if (r >= k) continue;
-        const double v = a.values[p];
-        if (c == r) {
-          if (v != 1.0) return "row " + std::to_string(r) + ": diagonal " + std::to_string(v) + ", expected 1";
-          seen[r] |= 1;
-        } else if (c == r + k) {
-          if (!have_gamma) gamma = -v, have_gamma = true;
-          if (v != -gamma) return "row " + std::to_string(r) + ": entry at its rate " + std::to_string(v) + ", expected " + std::to_string(-gamma);
-          seen[r] |= 2;
-        } else if (v != 0.0) {
-          return "row " + std::to_string(r) + " (a position) depends on column " + std::to_string(c) +
-                 ", not only on its rate";
-        }
-      }
-    for (std::size_t r = 0; r < k; ++r)
-      if (seen[r] != 3) return "row " + std::to_string(r) + " lacks its diagonal or its rate entry";
+    if (!pattern_error.empty()) return pattern_error;
+    gamma = -a.values[rate_at[0]];
+    for (std::size_t r = 0; r < k; ++r) {
+      if (a.values[diagonal_at[r]] != 1.0)
+        return "row " + std::to_string(r) + ": diagonal " + std::to_string(a.values[diagonal_at[r]]) + ", expected 1";
+      if (a.values[rate_at[r]] != -gamma)
+        return "row " + std::to_string(r) + ": entry at its rate " + std::to_string(a.values[rate_at[r]]) +
+               ", expected " + std::to_string(-gamma);
+    }
+    for (std::size_t p : other_at)
+      if (a.values[p] != 0.0)
+        return "row " + std::to_string(a.rows[p]) + " (a position) depends on column " +
+               std::to_string(std::upper_bound(a.column_start.begin(), a.column_start.end(), static_cast<long>(p)) -
+                              a.column_start.begin() - 1) +
+               ", not only on its rate";
     return {};
   }
 
@@ -89,13 +72,42 @@ struct KinematicReduction::Impl {
     m = n - k;
     a_column_start.assign(a.column_start.begin(), a.column_start.end());
     a_rows.assign(a.rows.begin(), a.rows.end());
+    constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+    diagonal_at.assign(k, kNone);
+    rate_at.assign(k, kNone);
+    other_at.clear();
     // S's column of an A column: q column c -> its v column c (reduced index of state k + c);
     // other columns c -> c − k.
     auto s_column = [&](std::size_t c) { return c < k ? c : c - k; };
     std::vector<std::map<std::size_t, std::size_t>> columns(m);  // per S column: row -> slot
-    for (std::size_t c = 0; c < n; ++c)
-      for (auto p = static_cast<std::size_t>(a.column_start[c]); p < static_cast<std::size_t>(a.column_start[c + 1]); ++p)
-        if (static_cast<std::size_t>(a.rows[p]) >= k) columns[s_column(c)][static_cast<std::size_t>(a.rows[p]) - k] = 0;
+    q_column_start.assign(k + 1, 0);
+    q_rows.clear();
+    q_at.clear();
+    for (std::size_t c = 0; c < n; ++c) {
+      for (auto p = static_cast<std::size_t>(a.column_start[c]); p < static_cast<std::size_t>(a.column_start[c + 1]); ++p) {
+        const auto r = static_cast<std::size_t>(a.rows[p]);
+        if (r < k) {
+          if (c == r)
+            diagonal_at[r] = p;
+          else if (c == r + k)
+            rate_at[r] = p;
+          else
+            other_at.push_back(p);
+          continue;
+        }
+        columns[s_column(c)][r - k] = 0;
+        if (c < k) {
+          q_rows.push_back(r - k);
+          q_at.push_back(p);
+        }
+      }
+      if (c < k) q_column_start[c + 1] = q_rows.size();
+    }
+    pattern_error.clear();
+    for (std::size_t r = 0; r < k && pattern_error.empty(); ++r)
+      if (diagonal_at[r] == kNone || rate_at[r] == kNone)
+        pattern_error = "row " + std::to_string(r) + " lacks its diagonal or its rate entry";
+    q_values.assign(q_at.size(), 0.0);
     s_column_start.assign(m + 1, 0);
     s_rows.clear();
     for (std::size_t c = 0; c < m; ++c) {
@@ -106,14 +118,12 @@ struct KinematicReduction::Impl {
       s_column_start[c + 1] = static_cast<long>(s_rows.size());
     }
     s_values.assign(s_rows.size(), 0.0);
-    scatter.clear();
-    q_couplings.clear();
+    direct.clear();
+    times_gamma.clear();
     for (std::size_t c = 0; c < n; ++c)
       for (auto p = static_cast<std::size_t>(a.column_start[c]); p < static_cast<std::size_t>(a.column_start[c + 1]); ++p) {
         const auto r = static_cast<std::size_t>(a.rows[p]);
-        if (r < k) continue;
-        scatter.push_back({p, columns[s_column(c)].at(r - k), c < k});
-        if (c < k) q_couplings.push_back({p, r - k, c});
+        if (r >= k) (c < k ? times_gamma : direct).emplace_back(p, columns[s_column(c)].at(r - k));
       }
     work.assign(m, 0.0);
     symbolic = klu_l_analyze(static_cast<long>(m), s_column_start.data(), s_rows.data(), &common);
@@ -149,20 +159,25 @@ KinematicReduction::~KinematicReduction() = default;
 
 std::string KinematicReduction::setup(const CscView& a) {
   Impl& s = *impl_;
-  if (2 * s.k > a.n) return "fewer states than position-rate pairs";
-  if (const std::string why = s.check_kinematic_rows(a); !why.empty()) return why;
+  if (s.k == 0 || 2 * s.k > a.n) return "the position-rate pairs do not fit the matrix";
   if (s.a_rows.empty() || !s.same_pattern(a)) s.build(a);
+  if (const std::string why = s.check_kinematic_rows(a); !why.empty()) return why;
   std::fill(s.s_values.begin(), s.s_values.end(), 0.0);
-  for (const Scatter& e : s.scatter) s.s_values[e.s_index] += e.times_gamma ? s.gamma * a.values[e.a_index] : a.values[e.a_index];
+  for (const auto& [from, to] : s.direct) s.s_values[to] += a.values[from];
+  for (const auto& [from, to] : s.times_gamma) s.s_values[to] += s.gamma * a.values[from];
+  for (std::size_t i = 0; i < s.q_at.size(); ++i) s.q_values[i] = a.values[s.q_at[i]];
   return s.factorize();
 }
 
-bool KinematicReduction::solve(const CscView& a, std::span<const double> b, std::span<double> x) {
+bool KinematicReduction::solve(std::span<const double> b, std::span<double> x) {
   Impl& s = *impl_;
   const std::size_t k = s.k;
   // b_r − A_rq b_q, then S x_r = that, then x_q = b_q + γ x_v.
   std::copy(b.begin() + static_cast<std::ptrdiff_t>(k), b.end(), s.work.begin());
-  for (const Impl::Coupling& c : s.q_couplings) s.work[c.row] -= a.values[c.a_index] * b[c.column];
+  for (std::size_t c = 0; c < k; ++c) {
+    const double bc = b[c];
+    for (std::size_t p = s.q_column_start[c]; p < s.q_column_start[c + 1]; ++p) s.work[s.q_rows[p]] -= s.q_values[p] * bc;
+  }
   if (!klu_l_solve(s.symbolic, s.numeric, static_cast<long>(s.m), 1, s.work.data(), &s.common)) return false;
   for (std::size_t i = 0; i < k; ++i) x[i] = b[i] + s.gamma * s.work[i];
   std::copy(s.work.begin(), s.work.end(), x.begin() + static_cast<std::ptrdiff_t>(k));

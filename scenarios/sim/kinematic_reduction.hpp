@@ -43,9 +43,9 @@ class KinematicReduction {
   /// it failed (structure of the first k rows, a singular S). A new sparsity pattern of A
   /// (compared with the last one at every call) rebuilds the reduction.
   std::string setup(const CscView& a);
-  /// Solves A x = b with the factorization of the last successful setup (a: that matrix).
+  /// Solves A x = b for the A of the last successful setup (whose A_rq it keeps).
   /// x and b may alias. Returns false if KLU's solve failed.
-  bool solve(const CscView& a, std::span<const double> b, std::span<double> x);
+  bool solve(std::span<const double> b, std::span<double> x);
 
   std::size_t reduced_size() const;     ///< n − k after the first setup
   std::size_t reduced_nonzeros() const; ///< entries of S after the first setup

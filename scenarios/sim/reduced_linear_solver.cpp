@@ -42,10 +42,10 @@ int setup(SUNLinearSolver s, SUNMatrix a) {
   return static_cast<int>(c.last_flag = SUNLS_PACKAGE_FAIL_UNREC);
 }
 
-int solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, sunrealtype) {
+int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
   Content& c = content(s);
   const auto n = static_cast<std::size_t>(NV_LENGTH_S(b));
-  const bool ok = c.reduction.solve(view(a), {NV_DATA_S(b), n}, {NV_DATA_S(x), n});
+  const bool ok = c.reduction.solve({NV_DATA_S(b), n}, {NV_DATA_S(x), n});
   return static_cast<int>(c.last_flag = ok ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_REC);
 }
 

@@ -73,9 +73,9 @@ TEST(KinematicReduction, SolvesLikeADenseLuOfTheWholeMatrix) {
     const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(a.rows(), -1.0, 2.0);
     const Eigen::VectorXd expected = a.partialPivLu().solve(b);
     std::vector<double> x(b.size()), in(b.data(), b.data() + b.size());
-    ASSERT_TRUE(reduction.solve(csc.view(), in, x));
+    ASSERT_TRUE(reduction.solve(in, x));
     EXPECT_LT(relative_error(x, expected), 1e-10) << "seed " << seed;
-    ASSERT_TRUE(reduction.solve(csc.view(), in, in));  // in place, as CVODE may call it
+    ASSERT_TRUE(reduction.solve(in, in));  // in place, as CVODE may call it
     EXPECT_LT(relative_error(in, expected), 1e-10) << "seed " << seed;
   }
 }
@@ -89,7 +89,7 @@ TEST(KinematicReduction, ANewGammaAndANewPatternAreFollowed) {
     ASSERT_EQ(reduction.setup(csc.view()), "");
     const Eigen::VectorXd b = Eigen::VectorXd::Ones(a.rows());
     std::vector<double> x(b.size()), in(b.data(), b.data() + b.size());
-    ASSERT_TRUE(reduction.solve(csc.view(), in, x));
+    ASSERT_TRUE(reduction.solve(in, x));
     EXPECT_LT(relative_error(x, a.partialPivLu().solve(b)), 1e-10) << "seed " << seed;
   }
 }
@@ -146,6 +146,6 @@ TEST(KinematicReduction, SolvesHsEmusNewtonMatrixOnFewerUnknowns) {
   Eigen::VectorXd b(static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) b[static_cast<Eigen::Index>(i)] = model.state_info(i).typical_magnitude;
   std::vector<double> x(n), in(b.data(), b.data() + n);
-  ASSERT_TRUE(reduction.solve(csc.view(), in, x));
+  ASSERT_TRUE(reduction.solve(in, x));
   EXPECT_LT(relative_error(x, a.partialPivLu().solve(b)), 1e-10);
 }
