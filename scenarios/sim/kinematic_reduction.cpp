@@ -21,9 +21,9 @@ struct KinematicReduction::Impl {
   std::vector<double> s_values;
   // S = A_rr + γ A_rq P as (A index, S index) pairs: taken as they are, and times γ.
   std::vector<std::pair<std::size_t, std::size_t>> direct, times_gamma;
-  // A_rq by q column (CSC over the k q columns, reduced rows), values copied at each setup:
-  // the solve's b_r − A_rq b_q reads them contiguously.
-  std::vector<std::size_t> q_column_start, q_rows, q_at;
+  // A_rq by reduced row (CSR: each row's q columns), values copied at each setup: the
+  // solve's b_r − A_rq b_q is then one short dot product per row, read contiguously.
+  std::vector<std::size_t> q_row_start, q_columns, q_at;
   std::vector<double> q_values;
   std::vector<double> work;  // reduced right-hand side / solution, m
   double gamma = 0.0;
@@ -80,9 +80,7 @@ struct KinematicReduction::Impl {
     // other columns c -> c − k.
     auto s_column = [&](std::size_t c) { return c < k ? c : c - k; };
     std::vector<std::map<std::size_t, std::size_t>> columns(m);  // per S column: row -> slot
-    q_column_start.assign(k + 1, 0);
-    q_rows.clear();
-    q_at.clear();
+    std::vector<std::vector<std::pair<std::size_t, std::size_t>>> q_by_row(m);  // (q column, A index)
     for (std::size_t c = 0; c < n; ++c) {
       for (auto p = static_cast<std::size_t>(a.column_start[c]); p < static_cast<std::size_t>(a.column_start[c + 1]); ++p) {
         const auto r = static_cast<std::size_t>(a.rows[p]);
@@ -96,12 +94,18 @@ struct KinematicReduction::Impl {
           continue;
         }
         columns[s_column(c)][r - k] = 0;
-        if (c < k) {
-          q_rows.push_back(r - k);
-          q_at.push_back(p);
-        }
+        if (c < k) q_by_row[r - k].emplace_back(c, p);
       }
-      if (c < k) q_column_start[c + 1] = q_rows.size();
+    }
+    q_row_start.assign(m + 1, 0);
+    q_columns.clear();
+    q_at.clear();
+    for (std::size_t r = 0; r < m; ++r) {
+      for (const auto& [c, p] : q_by_row[r]) {
+        q_columns.push_back(c);
+        q_at.push_back(p);
+      }
+      q_row_start[r + 1] = q_columns.size();
     }
     pattern_error.clear();
     for (std::size_t r = 0; r < k && pattern_error.empty(); ++r)
@@ -173,10 +177,10 @@ bool KinematicReduction::solve(std::span<const double> b, std::span<double> x) {
   Impl& s = *impl_;
   const std::size_t k = s.k;
   // b_r − A_rq b_q, then S x_r = that, then x_q = b_q + γ x_v.
-  std::copy(b.begin() + static_cast<std::ptrdiff_t>(k), b.end(), s.work.begin());
-  for (std::size_t c = 0; c < k; ++c) {
-    const double bc = b[c];
-    for (std::size_t p = s.q_column_start[c]; p < s.q_column_start[c + 1]; ++p) s.work[s.q_rows[p]] -= s.q_values[p] * bc;
+  for (std::size_t r = 0; r < s.m; ++r) {
+    double coupling = 0.0;
+    for (std::size_t p = s.q_row_start[r]; p < s.q_row_start[r + 1]; ++p) coupling += s.q_values[p] * b[s.q_columns[p]];
+    s.work[r] = b[k + r] - coupling;
   }
   if (!klu_l_solve(s.symbolic, s.numeric, static_cast<long>(s.m), 1, s.work.data(), &s.common)) return false;
   for (std::size_t i = 0; i < k; ++i) x[i] = b[i] + s.gamma * s.work[i];
