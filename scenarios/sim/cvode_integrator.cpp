@@ -101,9 +101,11 @@ struct CvodeIntegrator::Impl {
   // 1 140 of 1 258 Jacobians came after failed Newton iterations, nearly all when a
   // damper's check valve or friction switched; the bodies' columns had hardly
   // changed (the iteration matrix I − γJ sees them through γ² k/m ~ 1e-4). Refreshing
-  // the 16 damper-state columns (16 right-hand sides, not 52) took the run from
-  // 182 712 to about 147 000 RHS with the same steps and failures (bench/vehicle_bench).
-  // It changes only how fast Newton converges, not what it converges to.
+  // the 16 damper-state columns (then 16 right-hand sides, not 52) took the run from
+  // 182 712 to about 147 000 RHS with the same steps and failures (bench/vehicle_bench);
+  // the vehicle now differences those columns by re-evaluating the dampers alone
+  // (OdeSystem::rhs_fast_perturbed). It changes only how fast Newton converges, not
+  // what it converges to.
   // The difference steps are CVODE's own (cvLsDenseDQJac,
   // cvLsBandDQJac): h_j = max(sqrt(ε)|y_j|, h_min/w_j) with w the error weights and
   // h_min = 1000 |h| ε n ‖f‖_w, so the sparse and the dense path perturb alike.
@@ -260,7 +262,9 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
     install_compiled_sparse_kernels(s.jac);  // and the linear solver's saved copy, a clone
     if (const std::size_t k = system.kinematic_pairs(); k > 0) {
       // q̇ = v eliminated before KLU (kinematic_reduction.hpp). hs_emu hydraulic
-      // (bench/vehicle_bench, callgrind over the run): KLU on 42 instead of 68 unknowns.
+      // (bench/vehicle_bench, callgrind over the run): KLU on 42 instead of 68 unknowns,
+      // klu_l_refactor 1.84e9 -> 1.25e9 and KLU solves 1.99e9 -> 1.20e9 instructions,
+      // less 0.6e9 for the elimination's own product.
       s.solver = make_reduced_linear_solver(s.ctx, k, &s.callback_exception);
       if (!s.solver) throw std::runtime_error("make_reduced_linear_solver failed");
     } else {

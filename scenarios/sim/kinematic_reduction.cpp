@@ -27,6 +27,7 @@ struct KinematicReduction::Impl {
   std::vector<double> q_values;
   std::vector<double> work;  // reduced right-hand side / solution, m
   double gamma = 0.0;
+  bool recoverable = false;  // of the last failed setup
   klu_l_common common{};
   klu_l_symbolic* symbolic = nullptr;
   klu_l_numeric* numeric = nullptr;
@@ -139,8 +140,10 @@ struct KinematicReduction::Impl {
       numeric = klu_l_factor(s_column_start.data(), s_rows.data(), s_values.data(), symbolic, &common);
       return numeric ? std::string() : "KLU factorization of the reduced matrix failed (singular?)";
     }
-    if (!klu_l_refactor(s_column_start.data(), s_rows.data(), s_values.data(), symbolic, numeric, &common))
-      return "KLU refactorization of the reduced matrix failed";
+    if (!klu_l_refactor(s_column_start.data(), s_rows.data(), s_values.data(), symbolic, numeric, &common)) {
+      recoverable = true;  // a zero pivot at this γ: a smaller step may do (as SUNDIALS' KLU wrapper)
+      return "KLU refactorization of the reduced matrix failed (zero pivot)";
+    }
     // As SUNDIALS' KLU wrapper: when the cheap reciprocal condition estimate gets small,
     // a sharper estimate decides whether the pivots of the first factorization still do.
     const double limit = std::pow(std::numeric_limits<double>::epsilon(), 2.0 / 3.0);
@@ -163,6 +166,7 @@ KinematicReduction::~KinematicReduction() = default;
 
 std::string KinematicReduction::setup(const CscView& a) {
   Impl& s = *impl_;
+  s.recoverable = false;
   if (s.k == 0 || 2 * s.k > a.n) return "the position-rate pairs do not fit the matrix";
   if (s.a_rows.empty() || !s.same_pattern(a)) s.build(a);
   if (const std::string why = s.check_kinematic_rows(a); !why.empty()) return why;
@@ -188,6 +192,7 @@ bool KinematicReduction::solve(std::span<const double> b, std::span<double> x) {
   return true;
 }
 
+bool KinematicReduction::last_failure_recoverable() const { return impl_->recoverable; }
 std::size_t KinematicReduction::reduced_size() const { return impl_->m; }
 std::size_t KinematicReduction::reduced_nonzeros() const { return impl_->s_rows.size(); }
 

@@ -43,6 +43,9 @@ class KinematicReduction {
   /// it failed (structure of the first k rows, a singular S). A new sparsity pattern of A
   /// (compared with the last one at every call) rebuilds the reduction.
   std::string setup(const CscView& a);
+  /// Whether the last failed setup may succeed with another γ (a zero pivot in the
+  /// refactorization), not a structural or analysis failure.
+  bool last_failure_recoverable() const;
   /// Solves A x = b for the A of the last successful setup (whose A_rq it keeps).
   /// x and b may alias. Returns false if KLU's solve failed.
   bool solve(std::span<const double> b, std::span<double> x);

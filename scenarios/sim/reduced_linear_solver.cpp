@@ -39,7 +39,9 @@ int setup(SUNLinearSolver s, SUNMatrix a) {
   const std::string why = c.reduction.setup(view(a));
   if (why.empty()) return static_cast<int>(c.last_flag = SUNLS_SUCCESS);
   *c.failure_reason = "reduced linear solver: " + why;
-  return static_cast<int>(c.last_flag = SUNLS_PACKAGE_FAIL_UNREC);
+  // Recoverable: CVODE retries with a smaller step (a new γ).
+  return static_cast<int>(c.last_flag = c.reduction.last_failure_recoverable() ? SUNLS_PACKAGE_FAIL_REC
+                                                                              : SUNLS_PACKAGE_FAIL_UNREC);
 }
 
 int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {

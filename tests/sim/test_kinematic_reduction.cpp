@@ -111,6 +111,32 @@ TEST(KinematicReduction, RefusesMatricesWithoutTheStructure) {
   }
 }
 
+// A zero pivot in a refactorization (the pivots of the first factorization kept) is
+// recoverable: CVODE may retry with another γ. A structural refusal is not.
+// One pair and one further state: S = [[b + γa, c], [e + γd, f]] on (v, z).
+TEST(KinematicReduction, AZeroPivotIsRecoverableAStructuralErrorIsNot) {
+  const double gamma = 0.1;
+  auto matrix = [&](double b) {
+    Eigen::MatrixXd a(3, 3);
+    a << 1.0, -gamma, 0.0,  //
+        0.5, b, 1.0,        //
+        0.2, 1.0, 4.0;
+    return a;
+  };
+  sim::KinematicReduction reduction(1);
+  ASSERT_EQ(reduction.setup(Csc(matrix(5.0)).view()), "");  // diagonal pivots: 5.05, then 4 − 1/5.05
+  Csc singular(matrix(5.0));
+  singular.values[1] = 0.5;   // A(1, 0) = a: keeps the pattern
+  singular.values[4] = -0.05; // A(1, 1) = b, so that S(0, 0) = b + γa = 0 exactly
+  const std::string why = reduction.setup(singular.view());
+  EXPECT_NE(why.find("zero pivot"), std::string::npos) << why;
+  EXPECT_TRUE(reduction.last_failure_recoverable());
+  Eigen::MatrixXd coupled = matrix(5.0);
+  coupled(0, 2) = 0.3;
+  EXPECT_NE(reduction.setup(Csc(coupled).view()), "");
+  EXPECT_FALSE(reduction.last_failure_recoverable());
+}
+
 TEST(KinematicReduction, SolvesHsEmusNewtonMatrixOnFewerUnknowns) {
   const vehicle::VehicleModel model(input::load_vehicle_file(
       std::string(RAILDYN_SOURCE_DIR) + "/scenarios/vehicles/hs_emu.yaml", {{"yaw_damper", "hydraulic"}}));

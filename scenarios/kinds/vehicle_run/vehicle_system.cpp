@@ -1,6 +1,7 @@
 #include "scenarios/kinds/vehicle_run/vehicle_system.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace raildyn::vehicle_run {
 
@@ -15,6 +16,8 @@ bool VehicleSystem::begin_fast_perturbations(double t, std::span<const double> y
 }
 
 sim::RhsStatus VehicleSystem::rhs_fast_perturbed(std::span<const double> y_perturbed, std::span<double> y_dot) const {
+  if (base_.y.size() != y_perturbed.size())
+    throw std::logic_error("VehicleSystem::rhs_fast_perturbed before begin_fast_perturbations");
   const auto& blocks = model_.element_blocks();
   base_.changed.clear();
   for (std::size_t e = 0; e < blocks.size(); ++e) {
