@@ -109,51 +109,71 @@ struct CvodeIntegrator::Impl {
   // The difference steps are CVODE's own (cvLsDenseDQJac,
   // cvLsBandDQJac): h_j = max(sqrt(ε)|y_j|, h_min/w_j) with w the error weights and
   // h_min = 1000 |h| ε n ‖f‖_w, so the sparse and the dense path perturb alike.
-  static int jacobian(sun_real t, N_Vector y_vec, N_Vector f_vec, SUNMatrix jac_matrix, void* user_data,
-                      N_Vector weights, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
-    auto* self = static_cast<Impl*>(user_data);
-    const std::size_t n = self->n;
-    CVodeGetErrWeights(self->mem, weights);
+  int difference_jacobian(sun_real t, N_Vector y_vec, N_Vector f_vec, N_Vector weights, std::span<double> values) {
+    CVodeGetErrWeights(mem, weights);
     sun_real h = 0.0;
-    CVodeGetCurrentStep(self->mem, &h);  // the step being attempted
+    CVodeGetCurrentStep(mem, &h);  // the step being attempted
     const double eps = std::numeric_limits<double>::epsilon();
     const double f_norm = N_VWrmsNorm(f_vec, weights);
     const double min_increment =
         f_norm != 0.0 ? 1000.0 * std::abs(h) * eps * static_cast<double>(n) * f_norm : 1.0;
-    const double* y = N_VGetArrayPointer(y_vec);
+    const double* y_data = N_VGetArrayPointer(y_vec);
     const double* w = N_VGetArrayPointer(weights);
     for (std::size_t j = 0; j < n; ++j)
-      self->increments[j] = std::max(std::sqrt(eps) * std::abs(y[j]), min_increment / w[j]);
+      increments[j] = std::max(std::sqrt(eps) * std::abs(y_data[j]), min_increment / w[j]);
+    try {
+      long step = 0;
+      CVodeGetNumSteps(mem, &step);
+      const bool refresh = have_full && grouped->refresh_group_count() > 0 &&
+                           step - last_full_step < kFullJacobianSteps && step != last_request_step;
+      last_request_step = step;
+      if (!refresh) {
+        last_full_step = step;
+        have_full = true;
+      }
+      const long rhs_before = grouped->rhs_calls(), local_before = grouped->local_calls();
+      const std::span<const double> y_span(y_data, n), f_span(N_VGetArrayPointer(f_vec), n);
+      const RhsStatus status = refresh ? grouped->refresh(system, t, y_span, f_span, increments, values)
+                                       : grouped->evaluate(system, t, y_span, f_span, increments, values);
+      jacobian_rhs += grouped->rhs_calls() - rhs_before;
+      jacobian_local_rhs += grouped->local_calls() - local_before;
+      if (status != RhsStatus::ok) have_full = false;  // the kept columns may be half-written
+      return status == RhsStatus::ok ? 0 : 1;
+    } catch (const std::exception& e) {
+      callback_exception = e.what();
+      return -1;
+    }
+  }
+
+  // CVODE's Jacobian function on the KLU path (CVODE forms I − γJ from it).
+  static int jacobian(sun_real t, N_Vector y_vec, N_Vector f_vec, SUNMatrix jac_matrix, void* user_data,
+                      N_Vector weights, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
+    auto* self = static_cast<Impl*>(user_data);
     // SUNMatZero (called by CVODE before this) clears the index arrays too: refill them.
     const SparsityPattern& p = self->grouped->pattern();
     sunindextype* column_start = SUNSparseMatrix_IndexPointers(jac_matrix);
     sunindextype* rows = SUNSparseMatrix_IndexValues(jac_matrix);
-    for (std::size_t j = 0; j <= n; ++j) column_start[j] = static_cast<sunindextype>(p.column_start[j]);
+    for (std::size_t j = 0; j <= self->n; ++j) column_start[j] = static_cast<sunindextype>(p.column_start[j]);
     for (std::size_t k = 0; k < p.nonzeros(); ++k) rows[k] = static_cast<sunindextype>(p.rows[k]);
-    try {
-      long step = 0;
-      CVodeGetNumSteps(self->mem, &step);
-      const bool refresh = self->have_full && self->grouped->refresh_group_count() > 0 &&
-                           step - self->last_full_step < kFullJacobianSteps && step != self->last_request_step;
-      self->last_request_step = step;
-      if (!refresh) {
-        self->last_full_step = step;
-        self->have_full = true;
-      }
-      const long rhs_before = self->grouped->rhs_calls(), local_before = self->grouped->local_calls();
-      const std::span<const double> y_span(y, n), f_span(N_VGetArrayPointer(f_vec), n);
-      const std::span<double> values(SUNSparseMatrix_Data(jac_matrix), p.nonzeros());
-      const RhsStatus status =
-          refresh ? self->grouped->refresh(self->system, t, y_span, f_span, self->increments, values)
-                  : self->grouped->evaluate(self->system, t, y_span, f_span, self->increments, values);
-      self->jacobian_rhs += self->grouped->rhs_calls() - rhs_before;
-      self->jacobian_local_rhs += self->grouped->local_calls() - local_before;
-      if (status != RhsStatus::ok) self->have_full = false;  // the kept columns may be half-written
-      return status == RhsStatus::ok ? 0 : 1;
-    } catch (const std::exception& e) {
-      self->callback_exception = e.what();
-      return -1;
+    return self->difference_jacobian(t, y_vec, f_vec, weights,
+                                     std::span<double>(SUNSparseMatrix_Data(jac_matrix), p.nonzeros()));
+  }
+
+  // CVODE's linear-system function on the reduced path (reduced_linear_solver.hpp): a new
+  // J into the Newton matrix when CVODE's heuristics say the last one is stale (!jok,
+  // the same decisions as for CVODE's own function), and γ at every call.
+  static int linear_system(sun_real t, N_Vector y_vec, N_Vector f_vec, SUNMatrix newton, sunbooleantype jok,
+                           sunbooleantype* jcur, sun_real gamma, void* user_data, N_Vector weights,
+                           N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
+    auto* self = static_cast<Impl*>(user_data);
+    *jcur = SUNFALSE;
+    if (!jok) {
+      const int status = self->difference_jacobian(t, y_vec, f_vec, weights, newton_jacobian(newton));
+      if (status != 0) return status;
+      *jcur = SUNTRUE;
     }
+    set_newton_gamma(newton, gamma);
+    return 0;
   }
 
   static void error_handler(int /*code*/, const char* module, const char* function, char* msg,
@@ -258,16 +278,20 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
     s.grouped.emplace(make_sparsity_pattern(s.n, entries));
     s.increments.resize(s.n);
     s.grouped->set_refresh_columns(system.fast_states());
-    s.jac = SUNSparseMatrix(n, n, static_cast<sunindextype>(s.grouped->pattern().nonzeros()), CSC_MAT, s.ctx);
-    install_compiled_sparse_kernels(s.jac);  // and the linear solver's saved copy, a clone
-    if (const std::size_t k = system.kinematic_pairs(); k > 0) {
-      // q̇ = v eliminated before KLU (kinematic_reduction.hpp). hs_emu hydraulic
-      // (bench/vehicle_bench, callgrind over the run): KLU on 42 instead of 68 unknowns,
-      // klu_l_refactor 1.84e9 -> 1.25e9 and KLU solves 1.99e9 -> 1.20e9 instructions,
-      // less 0.6e9 for the elimination's own product.
+    const std::size_t k = system.kinematic_pairs();
+    if (k > 0) {
+      // q̇ = v eliminated before KLU (kinematic_reduction.hpp), the Newton matrix kept as
+      // J and γ by our linear-system function (reduced_linear_solver.hpp). hs_emu hydraulic (bench/vehicle_bench, callgrind over the run): KLU on 42
+      // instead of 68 unknowns took klu_l_refactor 1.84e9 -> 1.25e9 and the KLU solves
+      // 1.99e9 -> 1.20e9 instructions, less 0.6e9 for the elimination's own product.
+      s.jac = make_kinematic_newton_matrix(s.ctx, s.grouped->pattern());
       s.solver = make_reduced_linear_solver(s.ctx, k, &s.callback_exception);
-      if (!s.solver) throw std::runtime_error("make_reduced_linear_solver failed");
+      if (!s.jac || !s.solver) throw std::runtime_error("make_reduced_linear_solver failed");
+      s.check(CVodeSetLinearSolver(s.mem, s.solver, s.jac), "CVodeSetLinearSolver");
+      s.check(CVodeSetLinSysFn(s.mem, &Impl::linear_system), "CVodeSetLinSysFn");
     } else {
+      s.jac = SUNSparseMatrix(n, n, static_cast<sunindextype>(s.grouped->pattern().nonzeros()), CSC_MAT, s.ctx);
+      install_compiled_sparse_kernels(s.jac);  // and the linear solver's saved copy, a clone
       s.solver = SUNLinSol_KLU(s.y, s.jac, s.ctx);
       if (!s.solver) throw std::runtime_error("SUNLinSol_KLU failed");
       // AMD fill-reducing ordering (0), not SUNDIALS' default COLAMD (1): the vehicle's
@@ -275,9 +299,9 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
       // A + Aᵀ suits. hs_emu hydraulic (bench/vehicle_bench, callgrind over the run):
       // klu_l_refactor 3.95e9 -> 1.45e9 instructions, the whole run 16.4e9 -> 12.8e9.
       s.check(SUNLinSol_KLUSetOrdering(s.solver, 0), "SUNLinSol_KLUSetOrdering");
+      s.check(CVodeSetLinearSolver(s.mem, s.solver, s.jac), "CVodeSetLinearSolver");
+      s.check(CVodeSetJacFn(s.mem, &Impl::jacobian), "CVodeSetJacFn");
     }
-    s.check(CVodeSetLinearSolver(s.mem, s.solver, s.jac), "CVodeSetLinearSolver");
-    s.check(CVodeSetJacFn(s.mem, &Impl::jacobian), "CVodeSetJacFn");
     // A new Jacobian every 200 steps at most, not CVODE's 51: on hs_emu most Jacobians were
     // that periodic refresh (the Newton iteration fails and asks for one when it is stale);
     // hydraulic 2 103 -> 1 258 Jacobians, -10 % wall, gate unchanged (bench/vehicle_bench).

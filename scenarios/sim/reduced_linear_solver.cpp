@@ -1,15 +1,34 @@
 #include "scenarios/sim/reduced_linear_solver.hpp"
 
 #include <nvector/nvector_serial.h>
-#include <sunmatrix/sunmatrix_sparse.h>
 
-#include <span>
+#include <vector>
 
 #include "scenarios/sim/kinematic_reduction.hpp"
 
 namespace raildyn::sim {
 
 namespace {
+
+struct NewtonMatrix {
+  const SparsityPattern& pattern;
+  std::vector<double> jacobian;  // as pattern.rows [unit of f_i / unit of y_j]
+  double gamma = 0.0;            // [s]
+};
+
+SUNMatrix_ID newton_matrix_id(SUNMatrix) { return SUNMATRIX_CUSTOM; }
+
+void destroy_newton_matrix(SUNMatrix a) {
+  if (!a) return;
+  delete static_cast<NewtonMatrix*>(a->content);
+  a->content = nullptr;
+  SUNMatFreeEmpty(a);
+}
+
+// Ours when its destroy is ours (another custom matrix has its own).
+NewtonMatrix* newton_matrix(SUNMatrix a) {
+  return (a && a->ops && a->ops->destroy == destroy_newton_matrix) ? static_cast<NewtonMatrix*>(a->content) : nullptr;
+}
 
 struct Content {
   KinematicReduction reduction;
@@ -19,24 +38,18 @@ struct Content {
 
 Content& content(SUNLinearSolver s) { return *static_cast<Content*>(s->content); }
 
-CscView view(SUNMatrix a) {
-  const auto n = static_cast<std::size_t>(SUNSparseMatrix_Columns(a));
-  const sunindextype* start = SUNSparseMatrix_IndexPointers(a);
-  const auto nnz = static_cast<std::size_t>(start[n]);
-  return {n, {start, n + 1}, {SUNSparseMatrix_IndexValues(a), nnz}, {SUNSparseMatrix_Data(a), nnz}};
-}
-
 SUNLinearSolver_Type get_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
 SUNLinearSolver_ID get_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
 int initialize(SUNLinearSolver s) { return static_cast<int>(content(s).last_flag = SUNLS_SUCCESS); }
 
 int setup(SUNLinearSolver s, SUNMatrix a) {
   Content& c = content(s);
-  if (SUNMatGetID(a) != SUNMATRIX_SPARSE || SUNSparseMatrix_SparseType(a) != CSC_MAT) {
-    *c.failure_reason = "reduced linear solver: the matrix is not sparse CSC";
+  const NewtonMatrix* newton = newton_matrix(a);
+  if (!newton) {
+    *c.failure_reason = "reduced linear solver: the matrix is not a kinematic Newton matrix";
     return static_cast<int>(c.last_flag = SUNLS_ILL_INPUT);
   }
-  const std::string why = c.reduction.setup(view(a));
+  const std::string why = c.reduction.setup(newton->pattern, newton->jacobian, newton->gamma);
   if (why.empty()) return static_cast<int>(c.last_flag = SUNLS_SUCCESS);
   *c.failure_reason = "reduced linear solver: " + why;
   // Recoverable: CVODE retries with a smaller step (a new γ).
@@ -62,6 +75,26 @@ int free_solver(SUNLinearSolver s) {
 }
 
 }  // namespace
+
+SUNMatrix make_kinematic_newton_matrix(SUNContext ctx, const SparsityPattern& pattern) {
+  SUNMatrix a = SUNMatNewEmpty(ctx);
+  if (!a) return nullptr;
+  a->ops->getid = newton_matrix_id;
+  a->ops->destroy = destroy_newton_matrix;
+  a->content = new NewtonMatrix{pattern, std::vector<double>(pattern.nonzeros(), 0.0)};
+  return a;
+}
+
+std::span<double> newton_jacobian(SUNMatrix a) {
+  NewtonMatrix* newton = newton_matrix(a);
+  return newton ? std::span<double>(newton->jacobian) : std::span<double>();
+}
+
+bool set_newton_gamma(SUNMatrix a, double gamma) {
+  NewtonMatrix* newton = newton_matrix(a);
+  if (newton) newton->gamma = gamma;
+  return newton != nullptr;
+}
 
 SUNLinearSolver make_reduced_linear_solver(SUNContext ctx, std::size_t k, std::string* failure_reason) {
   SUNLinearSolver s = SUNLinSolNewEmpty(ctx);

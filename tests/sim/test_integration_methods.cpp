@@ -33,6 +33,32 @@ class Oscillator final : public sim::OdeSystem {
   }
 };
 
+/// x'' + 2 ζ ω x' + ω² x = 0 (ω as Oscillator's) with its Jacobian's sparsity pattern,
+/// optionally declaring x' = v (kinematic_pairs): BDF then solves its Newton systems on
+/// the sparse path, with KLU on the whole matrix or with x eliminated
+/// (reduced_linear_solver.hpp).
+class SparseOscillator final : public sim::OdeSystem {
+ public:
+  SparseOscillator(double zeta, bool kinematic) : zeta_(zeta), kinematic_(kinematic) {}
+  std::size_t size() const override { return 2; }
+  sim::RhsStatus rhs(double, std::span<const double> y, std::span<double> y_dot) const override {
+    const double omega = Oscillator::omega;
+    y_dot[0] = y[1];
+    y_dot[1] = -2.0 * zeta_ * omega * y[1] - omega * omega * y[0];
+    return sim::RhsStatus::ok;
+  }
+  std::string state_name(std::size_t i) const override { return i == 0 ? "x" : "v"; }
+  std::string domain_error(double, std::span<const double>) const override { return {}; }
+  std::vector<std::pair<std::size_t, std::size_t>> jacobian_pattern() const override {
+    return {{0, 1}, {1, 0}, {1, 1}};
+  }
+  std::size_t kinematic_pairs() const override { return kinematic_ ? 1 : 0; }
+
+ private:
+  double zeta_;
+  bool kinematic_;
+};
+
 /// y' = −λ (y − cos t), λ = 1e4 1/s: after a 0.1 ms transient the solution is
 /// (λ² cos t + λ sin t)/(λ² + 1).
 class Stiff final : public sim::OdeSystem {
@@ -79,6 +105,53 @@ TEST_P(Methods, ReproduceADampedOscillator) {
 INSTANTIATE_TEST_SUITE_P(BdfAndAdams, Methods,
                          ::testing::Values(sim::IntegrationMethod::bdf, sim::IntegrationMethod::adams),
                          [](const auto& p) { return p.param == sim::IntegrationMethod::adams ? "adams" : "bdf"; });
+
+// The sparse BDF paths reproduce the oscillator as the dense one does (same tolerance
+// and bound as above): the Newton matrix from the linear-system function, KLU on it or
+// on its reduction to the rate alone.
+TEST(Methods, BdfOnTheSparsePathsReproducesTheOscillator) {
+  for (const bool kinematic : {false, true}) {
+    const SparseOscillator system(Oscillator::zeta, kinematic);
+    sim::CvodeIntegrator integ(system, 0.0, std::vector<double>{1.0, 0.0},
+                               options(sim::IntegrationMethod::bdf, 1e-8, {1e-10, 1e-9}));
+    std::vector<double> y(2);
+    double worst = 0.0;
+    for (int k = 1; k <= 200; ++k) {
+      const double t = 0.01 * k;
+      integ.advance_to(t, y);
+      worst = std::max(worst, std::abs(y[0] - Oscillator::exact(t)));
+    }
+    EXPECT_LT(worst, 1e-6) << (kinematic ? "x eliminated" : "KLU on the whole matrix");
+    EXPECT_GT(integ.stats().jacobian_evaluations, 0);
+    EXPECT_GT(integ.stats().linear_setups, integ.stats().jacobian_evaluations);  // J kept across setups
+  }
+}
+
+// Overdamped (ζ = 50: eigenvalues −3 141 and −0.31 1/s), so stiff: BDF's steps follow the
+// slow mode and the Newton iteration needs the right I − γJ for the fast one. Both paths
+// solve the same Newton systems (same J, same γ), so they take the same steps and
+// iterations up to rounding (117 steps and 154 iterations each when written); 2 % leaves
+// room for rounding only. A wrong γ or a stale J in the reduced matrix costs far more.
+TEST(Methods, BothSparsePathsIterateAlikeOnAStiffOscillator) {
+  long iterations[2] = {0, 0}, steps[2] = {0, 0};
+  double x[2] = {0.0, 0.0};
+  for (const bool kinematic : {false, true}) {
+    const SparseOscillator system(50.0, kinematic);
+    sim::CvodeIntegrator integ(system, 0.0, std::vector<double>{1.0, 0.0},
+                               options(sim::IntegrationMethod::bdf, 1e-6, {1e-9, 1e-9}));
+    std::vector<double> y(2);
+    integ.advance_to(1.0, y);
+    iterations[kinematic] = integ.stats().nonlinear_iterations;
+    steps[kinematic] = integ.stats().steps;
+    x[kinematic] = y[0];
+  }
+  std::printf("steps %ld / %ld, Newton iterations %ld / %ld (KLU / reduced)\n", steps[0], steps[1], iterations[0],
+              iterations[1]);
+  EXPECT_NEAR(static_cast<double>(steps[1]), static_cast<double>(steps[0]), 0.02 * static_cast<double>(steps[0]));
+  EXPECT_NEAR(static_cast<double>(iterations[1]), static_cast<double>(iterations[0]),
+              0.02 * static_cast<double>(iterations[0]));
+  EXPECT_NEAR(x[1], x[0], 1e-6 * std::abs(x[0]));
+}
 
 // Over 1 s of the stiff system, BDF's step follows the smooth cos t (tens to hundreds of
 // steps) while Adams stays within its stability region, h λ of order 1: thousands.

@@ -1,6 +1,6 @@
 // KinematicReduction (scenarios/sim/kinematic_reduction.hpp): solving the BDF
-// Newton matrix A = I − γJ of a system with q̇ = v by eliminating q, against
-// Eigen's dense LU of the whole A. The two solve the same linear system by
+// Newton matrix A = I − γJ of a system with q̇ = v by eliminating q, from J and γ,
+// against Eigen's dense LU of the whole A. The two solve the same linear system by
 // different factorizations, so they agree to rounding amplified by A's
 // condition number: on these well-conditioned matrices (diagonally dominant
 // random ones, hs_emu's Newton matrix at a typical step) 1e-10 relative.
@@ -22,28 +22,28 @@ using namespace raildyn;
 
 namespace {
 
-/// A dense matrix stored as CSC with the pattern of its nonzeros (and the full diagonal).
-struct Csc {
-  std::size_t n = 0;
-  std::vector<long> start, rows;
+/// A dense matrix as a sparsity pattern of its nonzeros (and the full diagonal, as
+/// make_sparsity_pattern gives it) with the values on it.
+struct Sparse {
+  sim::SparsityPattern pattern;
   std::vector<double> values;
-  explicit Csc(const Eigen::MatrixXd& a) : n(static_cast<std::size_t>(a.rows())) {
-    start.push_back(0);
+  explicit Sparse(const Eigen::MatrixXd& a) {
+    pattern.size = static_cast<std::size_t>(a.rows());
+    pattern.column_start.push_back(0);
     for (Eigen::Index c = 0; c < a.cols(); ++c) {
       for (Eigen::Index r = 0; r < a.rows(); ++r)
         if (a(r, c) != 0.0 || r == c) {
-          rows.push_back(r);
+          pattern.rows.push_back(static_cast<std::size_t>(r));
           values.push_back(a(r, c));
         }
-      start.push_back(static_cast<long>(rows.size()));
+      pattern.column_start.push_back(pattern.rows.size());
     }
   }
-  sim::CscView view() const { return {n, start, rows, values}; }
 };
 
-/// I − γJ for k position-rate pairs and r further states: J's q rows are [0 I 0], the
-/// other rows sparse random (a third of the entries), diagonally dominant enough for A.
-Eigen::MatrixXd newton_matrix(std::size_t k, std::size_t r, double gamma, unsigned seed) {
+/// J for k position-rate pairs and r further states: the q rows are [0 I 0], the other
+/// rows sparse random (a third of the entries), small enough for I − γJ to be regular.
+Eigen::MatrixXd jacobian(std::size_t k, std::size_t r, unsigned seed) {
   const auto n = static_cast<Eigen::Index>(2 * k + r), kk = static_cast<Eigen::Index>(k);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -52,7 +52,11 @@ Eigen::MatrixXd newton_matrix(std::size_t k, std::size_t r, double gamma, unsign
   for (Eigen::Index i = kk; i < n; ++i)
     for (Eigen::Index c = 0; c < n; ++c)
       if (rng() % 3 == 0) j(i, c) = 50.0 * u(rng);
-  return Eigen::MatrixXd::Identity(n, n) - gamma * j;
+  return j;
+}
+
+Eigen::MatrixXd newton_matrix(const Eigen::MatrixXd& j, double gamma) {
+  return Eigen::MatrixXd::Identity(j.rows(), j.cols()) - gamma * j;
 }
 
 double relative_error(const std::vector<double>& x, const Eigen::VectorXd& expected) {
@@ -65,10 +69,11 @@ double relative_error(const std::vector<double>& x, const Eigen::VectorXd& expec
 TEST(KinematicReduction, SolvesLikeADenseLuOfTheWholeMatrix) {
   for (unsigned seed = 1; seed <= 5; ++seed) {
     const std::size_t k = 6, r = 5;
-    const Eigen::MatrixXd a = newton_matrix(k, r, 0.01 * seed, seed);
-    const Csc csc(a);
+    const double gamma = 0.01 * seed;
+    const Sparse j(jacobian(k, r, seed));
+    const Eigen::MatrixXd a = newton_matrix(jacobian(k, r, seed), gamma);
     sim::KinematicReduction reduction(k);
-    ASSERT_EQ(reduction.setup(csc.view()), "");
+    ASSERT_EQ(reduction.setup(j.pattern, j.values, gamma), "");
     EXPECT_EQ(reduction.reduced_size(), k + r);
     const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(a.rows(), -1.0, 2.0);
     const Eigen::VectorXd expected = a.partialPivLu().solve(b);
@@ -84,9 +89,9 @@ TEST(KinematicReduction, ANewGammaAndANewPatternAreFollowed) {
   const std::size_t k = 4, r = 3;
   sim::KinematicReduction reduction(k);
   for (unsigned seed : {3u, 4u, 5u}) {  // each a different pattern and γ
-    const Eigen::MatrixXd a = newton_matrix(k, r, 0.003 * seed, seed);
-    const Csc csc(a);
-    ASSERT_EQ(reduction.setup(csc.view()), "");
+    const Sparse j(jacobian(k, r, seed));
+    const Eigen::MatrixXd a = newton_matrix(jacobian(k, r, seed), 0.003 * seed);
+    ASSERT_EQ(reduction.setup(j.pattern, j.values, 0.003 * seed), "");
     const Eigen::VectorXd b = Eigen::VectorXd::Ones(a.rows());
     std::vector<double> x(b.size()), in(b.data(), b.data() + b.size());
     ASSERT_TRUE(reduction.solve(in, x));
@@ -96,44 +101,52 @@ TEST(KinematicReduction, ANewGammaAndANewPatternAreFollowed) {
 
 TEST(KinematicReduction, RefusesMatricesWithoutTheStructure) {
   const std::size_t k = 3, r = 2;
-  const Eigen::MatrixXd good = newton_matrix(k, r, 0.01, 9);
+  const Eigen::MatrixXd good = jacobian(k, r, 9);
   Eigen::MatrixXd coupled = good;
   coupled(1, 7) = 0.5;  // position 1 depending on a further state
-  Eigen::MatrixXd diagonal = good;
-  diagonal(2, 2) = 1.1;
-  Eigen::MatrixXd two_gammas = good;
-  two_gammas(2, k + 2) = -0.02;
-  for (const auto& [a, what] : {std::pair{coupled, "row 1 (a position) depends on column 7"},
-                                std::pair{diagonal, "row 2: diagonal"}, std::pair{two_gammas, "row 2: entry at its rate"}}) {
+  Eigen::MatrixXd on_itself = good;
+  on_itself(2, 2) = -0.1;
+  Eigen::MatrixXd scaled_rate = good;
+  scaled_rate(2, k + 2) = 2.0;
+  Eigen::MatrixXd no_rate = good;
+  no_rate(0, k) = 0.0;  // and so not in the pattern
+  for (const auto& [j, what] :
+       {std::pair{coupled, "row 1 (a position) depends on column 7"}, std::pair{on_itself, "row 2 (a position) depends on column 2"},
+        std::pair{scaled_rate, "row 2: derivative by its rate 2"}, std::pair{no_rate, "row 0 lacks its rate entry"}}) {
     sim::KinematicReduction reduction(k);
-    const std::string why = reduction.setup(Csc(a).view());
+    const Sparse sparse(j);
+    const std::string why = reduction.setup(sparse.pattern, sparse.values, 0.01);
     EXPECT_NE(why.find(what), std::string::npos) << why;
+    EXPECT_FALSE(reduction.last_failure_recoverable());
+    std::vector<double> x(sparse.pattern.size, 0.0);
+    EXPECT_FALSE(reduction.solve(x, x));  // no solve without a successful setup
   }
 }
 
 // A zero pivot in a refactorization (the pivots of the first factorization kept) is
 // recoverable: CVODE may retry with another γ. A structural refusal is not.
-// One pair and one further state: S = [[b + γa, c], [e + γd, f]] on (v, z).
+// One pair and one further state, γ = 0.5 (exact): S on (v, z) is
+// [[1 − γ J11 − γ² J10, −γ J12], [−γ J21 − γ² J20, 1 − γ J22]].
 TEST(KinematicReduction, AZeroPivotIsRecoverableAStructuralErrorIsNot) {
-  const double gamma = 0.1;
-  auto matrix = [&](double b) {
-    Eigen::MatrixXd a(3, 3);
-    a << 1.0, -gamma, 0.0,  //
-        0.5, b, 1.0,        //
-        0.2, 1.0, 4.0;
-    return a;
+  const double gamma = 0.5;
+  auto jacobian_with = [](double j10, double j11) {
+    Eigen::MatrixXd j(3, 3);
+    j << 0.0, 1.0, 0.0,  //
+        j10, j11, 1.0,   //
+        -1.0, -2.0, -6.0;
+    return j;
   };
   sim::KinematicReduction reduction(1);
-  ASSERT_EQ(reduction.setup(Csc(matrix(5.0)).view()), "");  // diagonal pivots: 5.05, then 4 − 1/5.05
-  Csc singular(matrix(5.0));
-  singular.values[1] = 0.5;   // A(1, 0) = a: keeps the pattern
-  singular.values[4] = -0.05; // A(1, 1) = b, so that S(0, 0) = b + γa = 0 exactly
-  const std::string why = reduction.setup(singular.view());
+  const Sparse first(jacobian_with(-4.0, -8.0));  // S = [[6, −0.5], [1.25, 4]]: pivot S00 = 6
+  ASSERT_EQ(reduction.setup(first.pattern, first.values, gamma), "");
+  const Sparse singular(jacobian_with(2.0, 1.0));  // same pattern, S00 = 1 − 0.5 − 0.5 = 0 exactly
+  const std::string why = reduction.setup(singular.pattern, singular.values, gamma);
   EXPECT_NE(why.find("zero pivot"), std::string::npos) << why;
   EXPECT_TRUE(reduction.last_failure_recoverable());
-  Eigen::MatrixXd coupled = matrix(5.0);
+  Eigen::MatrixXd coupled = jacobian_with(-4.0, -8.0);
   coupled(0, 2) = 0.3;
-  EXPECT_NE(reduction.setup(Csc(coupled).view()), "");
+  const Sparse structural(coupled);
+  EXPECT_NE(reduction.setup(structural.pattern, structural.values, gamma), "");
   EXPECT_FALSE(reduction.last_failure_recoverable());
 }
 
@@ -155,16 +168,8 @@ TEST(KinematicReduction, SolvesHsEmusNewtonMatrixOnFewerUnknowns) {
   for (std::size_t c = 0; c < n; ++c)
     for (std::size_t p = pattern.column_start[c]; p < pattern.column_start[c + 1]; ++p)
       a(static_cast<Eigen::Index>(pattern.rows[p]), static_cast<Eigen::Index>(c)) -= gamma * values[p];
-  // The CSC of A on the Jacobian's own pattern, as CVODE hands it over.
-  Csc csc(Eigen::MatrixXd::Zero(0, 0));
-  csc.n = n;
-  csc.start.assign(pattern.column_start.begin(), pattern.column_start.end());
-  csc.rows.assign(pattern.rows.begin(), pattern.rows.end());
-  for (std::size_t c = 0; c < n; ++c)
-    for (std::size_t p = pattern.column_start[c]; p < pattern.column_start[c + 1]; ++p)
-      csc.values.push_back(a(static_cast<Eigen::Index>(pattern.rows[p]), static_cast<Eigen::Index>(c)));
   sim::KinematicReduction reduction(system.kinematic_pairs());
-  ASSERT_EQ(reduction.setup(csc.view()), "");
+  ASSERT_EQ(reduction.setup(pattern, values, gamma), "");
   EXPECT_EQ(reduction.reduced_size(), n - model.num_q());
   EXPECT_LT(reduction.reduced_nonzeros(), pattern.nonzeros() * 2 / 3);
   std::printf("hs_emu Newton matrix: %zu unknowns, %zu entries; reduced: %zu, %zu\n", n, pattern.nonzeros(),
