@@ -168,11 +168,17 @@ std::optional<OneWayValve> make_relief(std::string_view name, const ReliefValveP
                      cracking, valve.full_open_pressure_rise, "relief." + std::string(name));
 }
 
+// Root of the joint force balance [m/s] and tanh(velocity/v_ε) there [-].
+struct JointVelocity {
+  double velocity;  // [m/s]
+  double tanh;      // [-]; 0 when γ = 0 (no friction force to weigh)
+};
+
 // Root of α − β v − γ tanh(v/v_ε) = 0 with β > 0, γ >= 0: the force balance of the
 // massless end joints. The left side is strictly decreasing, so the root is unique
 // and lies in [(α − γ)/β, (α + γ)/β]; Newton is kept in that bracket by bisection.
-double solve_joint_velocity(double alpha, double beta, double gamma, double v_eps) {
-  if (gamma == 0.0) return alpha / beta;
+JointVelocity solve_joint_velocity(double alpha, double beta, double gamma, double v_eps) {
+  if (gamma == 0.0) return {alpha / beta, 0.0};
   double lo = (alpha - gamma) / beta;
   double hi = (alpha + gamma) / beta;
   // Start from the sliding root (friction saturated at ±γ) when it lies beyond the
@@ -190,15 +196,20 @@ double solve_joint_velocity(double alpha, double beta, double gamma, double v_ep
     } else {
       hi = v;
     }
-    const double slope = -beta - gamma * (1.0 - t * t) / v_eps;
+    const double dt_dv = (1.0 - t * t) / v_eps;  // d tanh(v/v_ε)/dv [s/m]
+    const double slope = -beta - gamma * dt_dv;
     double next = v - g / slope;
     // Converged before the bracket test: a root at the bracket's end (the sliding root,
     // friction saturated) must not be thrown to the bracket's middle by the test.
-    if (std::abs(next - v) <= 1e-14 * std::max(std::abs(next), v_eps)) return next;
+    // tanh at the root from its tangent at v, for the friction force without another
+    // exp: with |next − v| <= 1e-14 max(|v|, v_ε) the neglected second-order term
+    // |tanh''| (next − v)²/2 <= 1e-28 max(1, (v/v_ε)²) sech²(v/v_ε) is below round-off.
+    if (std::abs(next - v) <= 1e-14 * std::max(std::abs(next), v_eps))
+      return {next, t + dt_dv * (next - v)};
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     v = next;
   }
-  return v;
+  return {v, fast_tanh(v / v_eps)};
 }
 
 std::string joined(std::string_view quantity, std::string_view where) {  // "quantity_where"
@@ -525,6 +536,7 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
   double v_p = input.stroke_rate;
   double constraint_residual = 0.0;
   double force = 0.0;
+  std::optional<double> friction_tanh;  // tanh(v_p/v_ε) [-], from the joint solve when it ran
   if (index_piston_velocity_) {
     v_p = z[*index_piston_velocity_];
   } else if (index_piston_position_) {
@@ -544,9 +556,12 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
       alpha = tau * (joints.stiffness * input.stroke_rate - a0) + spring_minus_hydraulic;
       beta = tau * (joints.stiffness + a1);
     }
-    v_p = solve_joint_velocity(alpha, beta, f_c, v_eps);
+    const JointVelocity root = solve_joint_velocity(alpha, beta, f_c, v_eps);
+    v_p = root.velocity;
+    friction_tanh = root.tanh;
   }
-  const double force_friction = friction ? f_c * fast_tanh(v_p / v_eps) : 0.0;
+  const double force_friction =
+      friction ? f_c * (friction_tanh ? *friction_tanh : fast_tanh(v_p / v_eps)) : 0.0;
   const double piston_force = force_hydraulic + force_friction;
   if (index_piston_position_) {
     force = joints.stiffness * (x - x_p) + joints.damping * (input.stroke_rate - v_p);

@@ -557,6 +557,30 @@ TEST(HydraulicDamper, DampedJointsBalanceTheForceWhileSliding) {
   }
 }
 
+TEST(HydraulicDamper, DampedJointsFrictionIsTheTanhLawAtTheSolvedVelocity) {
+  // The joint solve also returns tanh(v_p/v_ε) for the friction force (from the tangent
+  // of its last Newton step, no exp of its own). Expected: F_c tanh(v_p/v_ε) by std::tanh
+  // at the reported v_p, to round-off, from sticking to sliding at ~180 v_ε.
+  HydraulicDamperParams p = everything_on();
+  p.end_joints.damping = 1e4;
+  const HydraulicDamper d(p);
+  const double k_s = p.end_joints.stiffness;
+  const double f_c = p.friction.coulomb_force, v_eps = p.friction.smoothing_velocity;
+  std::vector<double> z_dot(d.num_states());
+  std::vector<double> sig(d.signal_info().size());
+  const Physical s{3e6, 5e5, 1.6e5, 0.002, 0.0};
+  const double f_hyd = s.p_reb * d.annulus_area() + kAtmosphericPressure * d.rod_area() - s.p_com * d.piston_area();
+  std::set<int> regimes;  // |v_p|/v_ε rounded down: sticking (0) to sliding (> 100)
+  for (double excess = -2000.0; excess <= 2000.0; excess += 37.0) {
+    const std::vector<double> z = make_state(d, s, s.x - (f_hyd + excess) / k_s);
+    ASSERT_TRUE(d.evaluate({0.0, s.x, s.x_dot}, z, z_dot, sig).valid);
+    const double v_p = z_dot[*d.piston_position_index()];
+    EXPECT_NEAR(sig[signal_index(d, "force_friction")], f_c * std::tanh(v_p / v_eps), 1e-13 * f_c) << excess;
+    regimes.insert(static_cast<int>(std::abs(v_p) / v_eps));
+  }
+  EXPECT_TRUE(regimes.count(0) == 1 && *regimes.rbegin() > 100);
+}
+
 TEST(HydraulicDamper, ThermalStateRelaxesToAmbient) {
   // Expected: spec 5.5 at rest, m c_p Ṫ = −hA (T − T_amb).
   HydraulicDamperParams p;
