@@ -238,8 +238,12 @@ double FluidAtTemperature::release_pressure(double density) const {
       hi = p;
     }
     double next = p - residual / v.dvdp;
+    // Converged before the bracket test: at a zero residual (reached in about 4 Newton
+    // steps) next == p == hi, which the test would throw to the bracket's middle and
+    // leave to some 10-20 bisections down to 1e-15 hi, each with an exp.
+    if (std::abs(next - p) <= 1e-15 * next) return next;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - p) <= 1e-15 * next || hi - lo <= 1e-15 * hi) return next;
+    if (hi - lo <= 1e-15 * hi) return next;
     p = next;
   }
   return p;

@@ -191,6 +191,26 @@ TEST(Fluid, PressureOfDensityInvertsDensityInAllRegions) {
   expect_round_trip(polytropic, 2.0, 5e7);
 }
 
+TEST(Fluid, ReleaseRegionInverseIsExactToTheRoundingOfTheDensity) {
+  // Region II inverts by Newton: expected |P(ρ(P)) − P| within a few ulps of ρ carried
+  // through dP/dρ = B/ρ, 4 ε (B + P), P_vap to P_sat, whichever step the iteration stops.
+  FluidParams smooth;
+  smooth.smooth_release = true;
+  FluidParams polytropic;
+  polytropic.gas_polytropic_index = 1.3;
+  polytropic.gas_fraction = 0.002;
+  for (const FluidParams& params : {FluidParams{}, smooth, polytropic}) {
+    const FluidAtTemperature f = Fluid(params).at(kRoomTemperature);
+    const double p_min = 1.0001 * params.vapour_pressure, p_max = 0.9999 * params.saturation_pressure;
+    const int n = 1000;
+    for (int i = 0; i <= n; ++i) {
+      const double p = p_min * std::pow(p_max / p_min, static_cast<double>(i) / n);
+      const double tolerance = 4.0 * 2.2e-16 * (f.properties(p).bulk_modulus + p);
+      EXPECT_NEAR(f.pressure(f.density(p)), p, tolerance) << "P = " << p << " Pa";
+    }
+  }
+}
+
 TEST(Fluid, PureLiquidWithoutAirReleaseReachesNegativePressures) {
   // Expected: air_release = false is eq. (23)-(24) at every pressure: B = B_l and
   // ρ = m_fluid exp((P − P_atm)/B_l), so P(ρ) may be negative.
