@@ -15,7 +15,7 @@ namespace raildyn::damper {
 namespace {
 
 constexpr double kMinPistonMass = 3.0;  // [kg]: the rod alone weighs that (spec 5.4)
-// |v|/v_ε beyond which the joint velocity's Newton starts from the sliding root [-]:
+// |v|/v_ε beyond which the joint velocity's iteration starts from the sliding root [-]:
 // there 1 − tanh(5) = 9e-5, so that start is already within 1e-4 γ/β of the root.
 constexpr double kSlidingStart = 5.0;
 
@@ -176,13 +176,13 @@ struct JointVelocity {
 
 // Root of α − β v − γ tanh(v/v_ε) = 0 with β > 0, γ >= 0: the force balance of the
 // massless end joints. The left side is strictly decreasing, so the root is unique
-// and lies in [(α − γ)/β, (α + γ)/β]; Newton is kept in that bracket by bisection.
+// and lies in [(α − γ)/β, (α + γ)/β]; Halley's iteration is kept in that bracket by bisection.
 JointVelocity solve_joint_velocity(double alpha, double beta, double gamma, double v_eps) {
   if (gamma == 0.0) return {alpha / beta, 0.0};
   double lo = (alpha - gamma) / beta;
   double hi = (alpha + gamma) / beta;
   // Start from the sliding root (friction saturated at ±γ) when it lies beyond the
-  // smoothing band, where Newton from it converges in one or two steps; else from the
+  // smoothing band, where the iteration from it converges in one or two steps; else from the
   // linearised friction law, valid near sticking.
   const double sliding = (alpha - std::copysign(gamma, alpha)) / beta;
   double v = std::abs(sliding) > kSlidingStart * v_eps && sliding * alpha > 0.0
@@ -197,8 +197,15 @@ JointVelocity solve_joint_velocity(double alpha, double beta, double gamma, doub
       hi = v;
     }
     const double dt_dv = (1.0 - t * t) / v_eps;  // d tanh(v/v_ε)/dv [s/m]
-    const double slope = -beta - gamma * dt_dv;
-    double next = v - g / slope;
+    const double slope = -beta - gamma * dt_dv;    // g' [N·s/m]
+    // Halley's step (cubic convergence) instead of Newton's: g'' = 2 γ t dt_dv / v_ε comes
+    // with t, and each iteration saved is an exp (Newton's took about 4 per evaluation in
+    // bench/vehicle_bench, the root mostly inside the smoothing band).
+    const double curvature = 2.0 * gamma * t * dt_dv / v_eps;  // g'' [N·s²/m²]
+    const double newton = g / slope;
+    const double halley = 1.0 - 0.5 * newton * curvature / slope;  // -> 1 at the root
+    // Far from the root the factor may be small or negative: Newton's step there.
+    double next = v - (halley > 0.5 ? newton / halley : newton);
     // Converged before the bracket test: a root at the bracket's end (the sliding root,
     // friction saturated) must not be thrown to the bracket's middle by the test.
     // tanh at the root from its tangent at v, for the friction force without another
