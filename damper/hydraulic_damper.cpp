@@ -15,7 +15,7 @@ namespace raildyn::damper {
 namespace {
 
 constexpr double kMinPistonMass = 3.0;  // [kg]: the rod alone weighs that (spec 5.4)
-// |v|/v_ε beyond which the joint velocity's Newton starts from the sliding root [-]:
+// |v|/v_ε beyond which the joint velocity's iteration starts from the sliding root [-]:
 // there 1 − tanh(5) = 9e-5, so that start is already within 1e-4 γ/β of the root.
 constexpr double kSlidingStart = 5.0;
 
@@ -168,15 +168,21 @@ std::optional<OneWayValve> make_relief(std::string_view name, const ReliefValveP
                      cracking, valve.full_open_pressure_rise, "relief." + std::string(name));
 }
 
+// Root of the joint force balance [m/s] and tanh(velocity/v_ε) there [-].
+struct JointVelocity {
+  double velocity;  // [m/s]
+  double tanh;      // [-]; 0 when γ = 0 (no friction force to weigh)
+};
+
 // Root of α − β v − γ tanh(v/v_ε) = 0 with β > 0, γ >= 0: the force balance of the
 // massless end joints. The left side is strictly decreasing, so the root is unique
-// and lies in [(α − γ)/β, (α + γ)/β]; Newton is kept in that bracket by bisection.
-double solve_joint_velocity(double alpha, double beta, double gamma, double v_eps) {
-  if (gamma == 0.0) return alpha / beta;
+// and lies in [(α − γ)/β, (α + γ)/β]; Halley's iteration is kept in that bracket by bisection.
+JointVelocity solve_joint_velocity(double alpha, double beta, double gamma, double v_eps) {
+  if (gamma == 0.0) return {alpha / beta, 0.0};
   double lo = (alpha - gamma) / beta;
   double hi = (alpha + gamma) / beta;
   // Start from the sliding root (friction saturated at ±γ) when it lies beyond the
-  // smoothing band, where Newton from it converges in one or two steps; else from the
+  // smoothing band, where the iteration from it converges in one or two steps; else from the
   // linearised friction law, valid near sticking.
   const double sliding = (alpha - std::copysign(gamma, alpha)) / beta;
   double v = std::abs(sliding) > kSlidingStart * v_eps && sliding * alpha > 0.0
@@ -190,15 +196,27 @@ double solve_joint_velocity(double alpha, double beta, double gamma, double v_ep
     } else {
       hi = v;
     }
-    const double slope = -beta - gamma * (1.0 - t * t) / v_eps;
-    double next = v - g / slope;
+    const double dt_dv = (1.0 - t * t) / v_eps;  // d tanh(v/v_ε)/dv [s/m]
+    const double slope = -beta - gamma * dt_dv;    // g' [N·s/m]
+    // Halley's step (cubic convergence) instead of Newton's: g'' = 2 γ t dt_dv / v_ε comes
+    // with t, and each iteration saved is an exp (Newton's took about 4 per evaluation in
+    // bench/vehicle_bench, the root mostly inside the smoothing band).
+    const double curvature = 2.0 * gamma * t * dt_dv / v_eps;  // g'' [N·s²/m²]
+    const double newton = g / slope;
+    const double halley = 1.0 - 0.5 * newton * curvature / slope;  // -> 1 at the root
+    // Far from the root the factor may be small or negative: Newton's step there.
+    double next = v - (halley > 0.5 ? newton / halley : newton);
     // Converged before the bracket test: a root at the bracket's end (the sliding root,
     // friction saturated) must not be thrown to the bracket's middle by the test.
-    if (std::abs(next - v) <= 1e-14 * std::max(std::abs(next), v_eps)) return next;
+    // tanh at the root from its tangent at v, for the friction force without another
+    // exp: with |next − v| <= 1e-14 max(|v|, v_ε) the neglected second-order term
+    // |tanh''| (next − v)²/2 <= 1e-28 max(1, (v/v_ε)²) sech²(v/v_ε) is below round-off.
+    if (std::abs(next - v) <= 1e-14 * std::max(std::abs(next), v_eps))
+      return {next, t + dt_dv * (next - v)};
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     v = next;
   }
-  return v;
+  return {v, fast_tanh(v / v_eps)};
 }
 
 std::string joined(std::string_view quantity, std::string_view where) {  // "quantity_where"
@@ -525,6 +543,7 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
   double v_p = input.stroke_rate;
   double constraint_residual = 0.0;
   double force = 0.0;
+  std::optional<double> friction_tanh;  // tanh(v_p/v_ε) [-], from the joint solve when it ran
   if (index_piston_velocity_) {
     v_p = z[*index_piston_velocity_];
   } else if (index_piston_position_) {
@@ -544,9 +563,12 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
       alpha = tau * (joints.stiffness * input.stroke_rate - a0) + spring_minus_hydraulic;
       beta = tau * (joints.stiffness + a1);
     }
-    v_p = solve_joint_velocity(alpha, beta, f_c, v_eps);
+    const JointVelocity root = solve_joint_velocity(alpha, beta, f_c, v_eps);
+    v_p = root.velocity;
+    friction_tanh = root.tanh;
   }
-  const double force_friction = friction ? f_c * fast_tanh(v_p / v_eps) : 0.0;
+  const double force_friction =
+      friction ? f_c * (friction_tanh ? *friction_tanh : fast_tanh(v_p / v_eps)) : 0.0;
   const double piston_force = force_hydraulic + force_friction;
   if (index_piston_position_) {
     force = joints.stiffness * (x - x_p) + joints.damping * (input.stroke_rate - v_p);
