@@ -6,6 +6,7 @@
 #include <map>
 #include <utility>
 
+#include <Eigen/Core>
 #include <klu.h>
 
 namespace raildyn::sim {
@@ -20,13 +21,18 @@ struct KinematicReduction::Impl {
   std::vector<long> s_column_start, s_rows;  // S, CSC, m × m
   std::vector<double> s_values;
   std::vector<std::size_t> s_diagonal_at;    // where S's diagonal sits in s_values
-  // S = I − γ J_rr − γ² J_rq P as (J index, S index) pairs: times γ, and times γ².
-  std::vector<std::pair<std::size_t, std::size_t>> times_gamma, times_gamma_squared;
-  // J_rq by reduced row (CSR: each row's q columns), values γ J at each setup: the
-  // solve's b_r + γ J_rq b_q is then one short dot product per row, read contiguously.
-  std::vector<std::size_t> q_row_start, q_columns, q_at;
-  std::vector<double> q_values;
-  std::vector<double> work;  // reduced right-hand side / solution, m
+  // S = I − γ J_rr − γ² J_rq P: J_rr's entries as (J index, S index) pairs, times γ.
+  std::vector<std::pair<std::size_t, std::size_t>> times_gamma;
+  // γ J_rq, m × k, dense (column-major, zero where J_rq has no entry): the solve's
+  // b_r + γ J_rq b_q is then one matrix-vector product (Eigen), and γ² J_rq P is γ times
+  // these entries. On hs_emu J_rq is half full (556 of 1 092), so the dense product does
+  // no more arithmetic than an indexed sparse one and runs vectorized.
+  struct QEntry {
+    std::size_t jacobian_at, dense_at, s_at;  // its J index, its place in gamma_jrq, the S entry it adds to
+  };
+  std::vector<QEntry> q_entries;
+  Eigen::MatrixXd gamma_jrq;
+  Eigen::VectorXd work;  // reduced right-hand side / solution, m
   double gamma = 0.0;
   bool factorized = false;   // the last setup succeeded
   bool recoverable = false;  // of the last failed setup
@@ -77,7 +83,6 @@ struct KinematicReduction::Impl {
     auto s_column = [&](std::size_t c) { return c < k ? c : c - k; };
     std::vector<std::map<std::size_t, std::size_t>> columns(m);  // per S column: row -> slot
     for (std::size_t c = 0; c < m; ++c) columns[c][c] = 0;      // the identity's diagonal
-    std::vector<std::vector<std::pair<std::size_t, std::size_t>>> q_by_row(m);  // (q column, J index)
     for (std::size_t c = 0; c < n; ++c) {
       for (std::size_t p = j_pattern.column_start[c]; p < j_pattern.column_start[c + 1]; ++p) {
         const std::size_t r = j_pattern.rows[p];
@@ -89,23 +94,11 @@ struct KinematicReduction::Impl {
           continue;
         }
         columns[s_column(c)][r - k] = 0;
-        if (c < k) q_by_row[r - k].emplace_back(c, p);
       }
-    }
-    q_row_start.assign(m + 1, 0);
-    q_columns.clear();
-    q_at.clear();
-    for (std::size_t r = 0; r < m; ++r) {
-      for (const auto& [c, p] : q_by_row[r]) {
-        q_columns.push_back(c);
-        q_at.push_back(p);
-      }
-      q_row_start[r + 1] = q_columns.size();
     }
     pattern_error.clear();
     for (std::size_t r = 0; r < k && pattern_error.empty(); ++r)
       if (rate_at[r] == kNone) pattern_error = "row " + std::to_string(r) + " lacks its rate entry";
-    q_values.assign(q_at.size(), 0.0);
     s_column_start.assign(m + 1, 0);
     s_rows.clear();
     for (std::size_t c = 0; c < m; ++c) {
@@ -119,13 +112,19 @@ struct KinematicReduction::Impl {
     s_diagonal_at.resize(m);
     for (std::size_t c = 0; c < m; ++c) s_diagonal_at[c] = columns[c].at(c);
     times_gamma.clear();
-    times_gamma_squared.clear();
+    q_entries.clear();
     for (std::size_t c = 0; c < n; ++c)
       for (std::size_t p = j_pattern.column_start[c]; p < j_pattern.column_start[c + 1]; ++p) {
         const std::size_t r = j_pattern.rows[p];
-        if (r >= k) (c < k ? times_gamma_squared : times_gamma).emplace_back(p, columns[s_column(c)].at(r - k));
+        if (r < k) continue;
+        const std::size_t to = columns[s_column(c)].at(r - k);
+        if (c < k)
+          q_entries.push_back({p, (r - k) + m * c, to});
+        else
+          times_gamma.emplace_back(p, to);
       }
-    work.assign(m, 0.0);
+    gamma_jrq = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(k));
+    work = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m));
     symbolic = klu_l_analyze(static_cast<long>(m), s_column_start.data(), s_rows.data(), &common);
   }
 
@@ -168,12 +167,15 @@ std::string KinematicReduction::setup(const SparsityPattern& pattern, std::span<
   if (s.pattern.column_start.empty() || !s.same_pattern(pattern)) s.build(pattern);
   if (const std::string why = s.check_kinematic_rows(jacobian); !why.empty()) return why;
   s.gamma = gamma;
-  const double gamma_squared = gamma * gamma;
   std::fill(s.s_values.begin(), s.s_values.end(), 0.0);
   for (std::size_t p : s.s_diagonal_at) s.s_values[p] = 1.0;
   for (const auto& [from, to] : s.times_gamma) s.s_values[to] -= gamma * jacobian[from];
-  for (const auto& [from, to] : s.times_gamma_squared) s.s_values[to] -= gamma_squared * jacobian[from];
-  for (std::size_t i = 0; i < s.q_at.size(); ++i) s.q_values[i] = gamma * jacobian[s.q_at[i]];
+  double* gamma_jrq = s.gamma_jrq.data();
+  for (const Impl::QEntry& q : s.q_entries) {
+    const double value = gamma * jacobian[q.jacobian_at];
+    gamma_jrq[q.dense_at] = value;
+    s.s_values[q.s_at] -= gamma * value;
+  }
   const std::string why = s.factorize();
   s.factorized = why.empty();
   return why;
@@ -184,14 +186,12 @@ bool KinematicReduction::solve(std::span<const double> b, std::span<double> x) {
   if (!s.factorized) return false;
   const std::size_t k = s.k;
   // b_r + γ J_rq b_q, then S x_r = that, then x_q = b_q + γ x_v.
-  for (std::size_t r = 0; r < s.m; ++r) {
-    double coupling = 0.0;
-    for (std::size_t p = s.q_row_start[r]; p < s.q_row_start[r + 1]; ++p) coupling += s.q_values[p] * b[s.q_columns[p]];
-    s.work[r] = b[k + r] + coupling;
-  }
+  const auto m = static_cast<Eigen::Index>(s.m), kk = static_cast<Eigen::Index>(k);
+  s.work = Eigen::Map<const Eigen::VectorXd>(b.data() + k, m);
+  s.work.noalias() += s.gamma_jrq * Eigen::Map<const Eigen::VectorXd>(b.data(), kk);
   if (!klu_l_solve(s.symbolic, s.numeric, static_cast<long>(s.m), 1, s.work.data(), &s.common)) return false;
   for (std::size_t i = 0; i < k; ++i) x[i] = b[i] + s.gamma * s.work[i];
-  std::copy(s.work.begin(), s.work.end(), x.begin() + static_cast<std::ptrdiff_t>(k));
+  std::copy(s.work.data(), s.work.data() + m, x.begin() + static_cast<std::ptrdiff_t>(k));
   return true;
 }
 

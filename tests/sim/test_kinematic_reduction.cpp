@@ -172,8 +172,13 @@ TEST(KinematicReduction, SolvesHsEmusNewtonMatrixOnFewerUnknowns) {
   ASSERT_EQ(reduction.setup(pattern, values, gamma), "");
   EXPECT_EQ(reduction.reduced_size(), n - model.num_q());
   EXPECT_LT(reduction.reduced_nonzeros(), pattern.nonzeros() * 2 / 3);
-  std::printf("hs_emu Newton matrix: %zu unknowns, %zu entries; reduced: %zu, %zu\n", n, pattern.nonzeros(),
-              reduction.reduced_size(), reduction.reduced_nonzeros());
+  std::size_t position_columns = 0;  // J_rq: entries of the q columns outside the q rows
+  for (std::size_t c = 0; c < model.num_q(); ++c)
+    for (std::size_t p = pattern.column_start[c]; p < pattern.column_start[c + 1]; ++p)
+      position_columns += pattern.rows[p] >= model.num_q();
+  std::printf("hs_emu Newton matrix: %zu unknowns, %zu entries; reduced: %zu, %zu; J_rq %zu of %zu\n", n,
+              pattern.nonzeros(), reduction.reduced_size(), reduction.reduced_nonzeros(), position_columns,
+              reduction.reduced_size() * model.num_q());
   Eigen::VectorXd b(static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) b[static_cast<Eigen::Index>(i)] = model.state_info(i).typical_magnitude;
   std::vector<double> x(n), in(b.data(), b.data() + n);
