@@ -13,11 +13,23 @@ namespace {
 
 using Real = sun_real;
 
+// The element-wise kernels below run compiled twice, for AVX2 and for the baseline
+// x86-64 (SSE2), and the loader picks one for the machine (GCC's target_clones, an
+// ifunc): the build stays portable and the vectors get twice as wide where the CPU
+// has them. Element-wise, each result is the same product or sum in either width, so
+// the clones agree bit for bit (no reductions are cloned: a wider sum would round
+// differently, and FMA is not enabled, so nothing is contracted).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define RAILDYN_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define RAILDYN_VECTOR_CLONES
+#endif
+
 Real* data(N_Vector v) { return NV_DATA_S(v); }
 sunindextype length(N_Vector v) { return NV_LENGTH_S(v); }
 
 // z = a x + b y (z may be x or y).
-void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
+RAILDYN_VECTOR_CLONES void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   const Real *xd = data(x), *yd = data(y);
   Real* zd = data(z);
   for (sunindextype i = 0, n = length(x); i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
@@ -25,7 +37,7 @@ void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
 
 void constant(Real c, N_Vector z) { std::fill_n(data(z), length(z), c); }
 
-void scale(Real c, N_Vector x, N_Vector z) {
+RAILDYN_VECTOR_CLONES void scale(Real c, N_Vector x, N_Vector z) {
   const Real* xd = data(x);
   Real* zd = data(z);
   for (sunindextype i = 0, n = length(x); i < n; ++i) zd[i] = c * xd[i];
@@ -85,7 +97,7 @@ Real minimum(N_Vector x) {
 }
 
 // z = Σ c_k X_k; z may be X_0. Element by element, so every X_k[i] is read before z[i] is written.
-int linear_combination(int count, Real* c, N_Vector* X, N_Vector z) {
+RAILDYN_VECTOR_CLONES int linear_combination(int count, Real* c, N_Vector* X, N_Vector z) {
   Real* zd = data(z);
   for (sunindextype i = 0, n = length(z); i < n; ++i) {
     Real s = c[0] * data(X[0])[i];
@@ -96,7 +108,7 @@ int linear_combination(int count, Real* c, N_Vector* X, N_Vector z) {
 }
 
 // Z_k = a_k x + Y_k; Z may be Y.
-int scale_add_multi(int count, Real* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
+RAILDYN_VECTOR_CLONES int scale_add_multi(int count, Real* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
   const Real* xd = data(x);
   for (int k = 0; k < count; ++k) {
     const Real* yd = data(Y[k]);
