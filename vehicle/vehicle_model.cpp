@@ -288,7 +288,7 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
     const std::span<const double> z = y.subspan(el.z_begin, el.z_count);
     const std::span<double> z_dot = y_dot.subspan(el.z_begin, el.z_count);
     ElementLoad& l = ws.elements[e];
-    l = el.model->evaluate(op.time, pi, pj, z, z_dot);
+    el.model->evaluate(op.time, pi, pj, z, z_dot, l);
     if (!l.valid) {
       invalid(why != nullptr ? "force element '" + params_.elements[e].name +
                                    "': " + el.model->domain_error(op.time, pi, pj, z)
@@ -371,9 +371,9 @@ bool VehicleModel::rhs_after_element_states(const Operating& op, const Workspace
       throw std::invalid_argument("vehicle: rhs_after_element_states: force element '" + params_.elements[e].name +
                                   "' ends on a wheelset");
     const ElementData& el = elements_[e];
-    const ElementLoad load = el.model->evaluate(op.time, base.marker_motion[el.marker_i], base.marker_motion[el.marker_j],
-                                                y.subspan(el.z_begin, el.z_count),
-                                                y_dot.subspan(el.z_begin, el.z_count));
+    ElementLoad load;
+    el.model->evaluate(op.time, base.marker_motion[el.marker_i], base.marker_motion[el.marker_j],
+                       y.subspan(el.z_begin, el.z_count), y_dot.subspan(el.z_begin, el.z_count), load);
     valid = valid && load.valid;
     const ElementLoad& before = base.elements[e];
     add_load_change(el.marker_i, load.force_i - before.force_i, load.moment_i - before.moment_i, base, y_dot);

@@ -11,17 +11,16 @@ double BilinearDamper::law(double v) const {
   return std::copysign(f, v);
 }
 
-ElementLoad BilinearDamper::evaluate(double, const PointMotion& i, const PointMotion& j, std::span<const double>,
-                                     std::span<double>) const {
+void BilinearDamper::evaluate(double, const PointMotion& i, const PointMotion& j, std::span<const double>,
+                              std::span<double>, ElementLoad& l) const {
   const auto k = static_cast<Eigen::Index>(p_.axis);
-  ElementLoad l;
+  l = ElementLoad{};  // one axis: the other components and the couples are 0
   l.stroke = j.displacement[k] - i.displacement[k];
   l.stroke_rate = j.velocity[k] - i.velocity[k];
   l.force = law(l.stroke_rate);
   l.force_j[k] = -l.force;
   l.force_i[k] = l.force;
   l.power = l.force * l.stroke_rate;
-  return l;
 }
 
 }  // namespace raildyn::vehicle

@@ -10,8 +10,8 @@ class BilinearDamper final : public Element {
   explicit BilinearDamper(const BilinearDamperParams& params) : p_(params) {}
   /// Axial force f(v) [N], tension positive, for the elongation rate v [m/s].
   double law(double v) const;
-  ElementLoad evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
-                       std::span<double> z_dot) const override;
+  void evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
+                std::span<double> z_dot, ElementLoad& load) const override;
 
  private:
   BilinearDamperParams p_;

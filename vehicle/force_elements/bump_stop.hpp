@@ -10,8 +10,8 @@ class BumpStop final : public Element {
   explicit BumpStop(const BumpStopParams& params) : p_(params) {}
   /// Axial force [N] (tension positive) at the elongation d [m] from nominal.
   double law(double d) const;
-  ElementLoad evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
-                       std::span<double> z_dot) const override;
+  void evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
+                std::span<double> z_dot, ElementLoad& load) const override;
 
  private:
   BumpStopParams p_;

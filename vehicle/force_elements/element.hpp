@@ -40,9 +40,10 @@ class Element {
   virtual std::vector<damper::StateInfo> state_info() const { return {}; }
   /// Rest values of the states, at the nominal (mid-stroke) position.
   virtual void initial_state(std::span<double> /*z*/) const {}
-  /// Loads from the motions of the two markers (axes of T) at time t [s].
-  virtual ElementLoad evaluate(double t, const PointMotion& i, const PointMotion& j,
-                               std::span<const double> z, std::span<double> z_dot) const = 0;
+  /// Loads from the motions of the two markers (axes of T) at time t [s], into `load`,
+  /// every field of which it sets (the vehicle evaluates into its workspace: no copy).
+  virtual void evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
+                        std::span<double> z_dot, ElementLoad& load) const = 0;
   /// Why the states are outside the element's domain (empty if they are not).
   virtual std::string domain_error(double /*t*/, const PointMotion& /*i*/, const PointMotion& /*j*/,
                                    std::span<const double> /*z*/) const {

@@ -8,8 +8,8 @@ namespace raildyn::vehicle {
 class SpringDamper final : public Element {
  public:
   explicit SpringDamper(const SpringDamperParams& params) : p_(params) {}
-  ElementLoad evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
-                       std::span<double> z_dot) const override;
+  void evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
+                std::span<double> z_dot, ElementLoad& load) const override;
 
  private:
   SpringDamperParams p_;

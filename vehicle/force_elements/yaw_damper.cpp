@@ -27,19 +27,19 @@ damper::StrokeInput YawDamper::stroke(double t, const PointMotion& i, const Poin
   return {t, axis_.dot(j.displacement - i.displacement), axis_.dot(j.velocity - i.velocity)};
 }
 
-ElementLoad YawDamper::evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
-                                std::span<double> z_dot) const {
+void YawDamper::evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
+                         std::span<double> z_dot, ElementLoad& l) const {
   const damper::StrokeInput in = stroke(t, i, j);
   const damper::ElementOutput out = model_->evaluate(in, z, z_dot);
-  ElementLoad l;
   l.stroke = in.stroke;
   l.stroke_rate = in.stroke_rate;
   l.force = out.force;
   l.force_j = -out.force * axis_;
   l.force_i = out.force * axis_;
+  l.moment_i.setZero();  // along the line through both markers: no couples
+  l.moment_j.setZero();
   l.power = out.force * in.stroke_rate;
   l.valid = out.valid;
-  return l;
 }
 
 std::string YawDamper::domain_error(double t, const PointMotion& i, const PointMotion& j,

@@ -15,8 +15,8 @@ class YawDamper final : public Element {
   YawDamper(const YawDamperParams& params, const Eigen::Vector3d& line_ij);
   std::vector<damper::StateInfo> state_info() const override { return model_->state_info(); }
   void initial_state(std::span<double> z) const override { model_->initial_state(z); }
-  ElementLoad evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
-                       std::span<double> z_dot) const override;
+  void evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
+                std::span<double> z_dot, ElementLoad& load) const override;
   std::string domain_error(double t, const PointMotion& i, const PointMotion& j,
                            std::span<const double> z) const override;
 
