@@ -188,9 +188,11 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
   ws.curvature = kappa;
   ws.cant = cant;
   const std::span<const double> q = y.subspan(0, num_q_), v = y.subspan(num_q_, num_q_);
+  // Loop bounds read once: the calls in the loops (elements, tables) would make the compiler reload them.
+  const std::size_t nb = params_.bodies.size(), ne = elements_.size();
 
   // Body motions; wheelsets' z and φ from the tables.
-  for (std::size_t b = 0; b < params_.bodies.size(); ++b) {
+  for (std::size_t b = 0; b < nb; ++b) {
     PointMotion& m = ws.body_motion[b];
     Vector6 d = Vector6::Zero(), dv = Vector6::Zero();
     for (std::size_t k = 0; k < kDofCount; ++k) {
@@ -268,7 +270,7 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
   // Gravity and the curve's inertial load in the banked frame, at each CG.
   const double sc = std::sin(cant), cc = std::cos(cant);
   const Eigen::Vector3d load_per_kg(0.0, -g * sc - V * V * kappa * cc, -g * cc + V * V * kappa * sc);
-  for (std::size_t b = 0; b < params_.bodies.size(); ++b) {
+  for (std::size_t b = 0; b < nb; ++b) {
     ws.body_wrench[b].setZero();
     ws.body_wrench[b].head<3>() = params_.bodies[b].mass * load_per_kg;
   }
@@ -279,7 +281,7 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
     ws.marker_motion[m] = point_motion(ws.body_motion[markers_[m].body], markers_[m].arm);
     ws.marker_force[m].setZero();
   }
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
+  for (std::size_t e = 0; e < ne; ++e) {
     const ElementData& el = elements_[e];
     const MarkerData& mi = markers_[el.marker_i];
     const MarkerData& mj = markers_[el.marker_j];
@@ -312,7 +314,7 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
 
   // Accelerations.
   const double spin_rate = (tables_ != nullptr) ? V / tables_->centred_rolling_radius() : 0.0;
-  for (std::size_t b = 0; b < params_.bodies.size(); ++b) {
+  for (std::size_t b = 0; b < nb; ++b) {
     const BodyParams& p = params_.bodies[b];
     Vector6& a = ws.body_acceleration[b];
     a.setZero();
