@@ -38,17 +38,20 @@ struct PointMotion {
 /// The motion of the point at arm r = p_TM − p_TB [m] of a body moving as `body`.
 /// The double cross products are expanded (a × (b × c) = b (a·c) − c (a·b)): two
 /// cross products and four dot products instead of five cross products, in every
-/// right-hand side for every loaded marker.
+/// right-hand side for every loaded marker. Built in place (not a copy of `body`
+/// then updated), so the result goes straight to the caller's storage.
 inline PointMotion point_motion(const PointMotion& body, const Eigen::Vector3d& arm) {
   const Eigen::Vector3d& th = body.rotation;
   const Eigen::Vector3d& om = body.angular_velocity;
   const double th_r = th.dot(arm), om_r = om.dot(arm);
-  PointMotion m = body;
-  // θ × r + ½ θ × (θ × r)
-  m.displacement += th.cross(arm) + 0.5 * (th_r * th - th.squaredNorm() * arm);
-  // ω × r + ½ (ω × (θ × r) + θ × (ω × r))
-  m.velocity += om.cross(arm) + 0.5 * (om_r * th + th_r * om) - om.dot(th) * arm;
-  return m;
+  return {
+      // u_B + θ × r + ½ θ × (θ × r)
+      body.displacement + (th.cross(arm) + 0.5 * (th_r * th - th.squaredNorm() * arm)),
+      // v_B + ω × r + ½ (ω × (θ × r) + θ × (ω × r))
+      body.velocity + (om.cross(arm) + 0.5 * (om_r * th + th_r * om) - om.dot(th) * arm),
+      th,
+      om,
+  };
 }
 
 /// Acceleration [m/s²] (axes of T) of the point at arm r [m] of a body moving as
