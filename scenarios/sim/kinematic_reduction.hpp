@@ -5,20 +5,28 @@
 // left is the Schur complement on (v, rest), of size n − k:
 //   S = I − γ J_rr − γ² J_rq P,  S x_r = b_r + γ J_rq b_q,
 // where J_rq are J's q columns in the other rows and P moves a q column onto its v
-// column. S is formed straight from J and γ, A itself is never formed. KLU
-// factorizes S instead of A: on hs_emu 42 instead of 68 unknowns and about half
-// the entries, so both the refactorization at each linear setup and the solve at
-// each Newton iteration get cheaper (bench/vehicle_bench).
+// column. S is formed straight from J and γ, A itself is never formed.
+//
+// Then the further states that couple only among a small group (at most
+// kMaxLocalBlock: an element's own states, as each yaw damper's) are eliminated
+// too: each group's block S_bb is factorized on its own (dense, partial pivoting)
+// and S_kb S_bb⁻¹ S_bk taken off the matrix T of the unknowns kept, which KLU
+// factorizes. On hs_emu with hydraulic dampers: 42 unknowns after the positions,
+// T on the 26 rates with the 16 damper states in four blocks of four (figures in
+// bench/vehicle_bench and the README). The blocks' pivots are their own: a block
+// singular at some γ (its states' own dynamics at h γ λ = 1) is a recoverable
+// failure, as a zero pivot in KLU's refactorization is; CVODE retries with a
+// smaller step, which brings S_bb towards I.
 //
 // Written here because SUNDIALS' KLU wrapper factorizes the matrix it is given;
 // KLU itself (SuiteSparse) still does the factorization. J's first k rows are
 // checked at every setup (exactly 1 at (i, k + i), nothing else), so a system
 // that does not have this structure gets an error, not a wrong solve.
 //
-// A dense LU of S (Eigen, partial pivoting) was tried: S is 46 % nonzero and its
-// LU fills in almost completely, yet on the hs_emu hydraulic run it was no faster
-// than KLU's refactorization with the first factorization's pivots (same wall time
-// within the machine's noise, 4 alternating runs each), so KLU stays.
+// A dense LU of S (Eigen, partial pivoting) was tried instead of KLU: S is 46 %
+// nonzero and its LU fills in almost completely, yet on the hs_emu hydraulic run
+// it was no faster than KLU's refactorization with the first factorization's pivots
+// (same wall time within the machine's noise, 4 alternating runs each).
 
 #include <cstddef>
 #include <memory>
@@ -31,6 +39,9 @@ namespace raildyn::sim {
 
 class KinematicReduction {
  public:
+  /// Largest group of further states eliminated on its own, before KLU.
+  static constexpr std::size_t kMaxLocalBlock = 8;
+
   /// k: the number of q̇ = v pairs (q = states 0..k−1, v = states k..2k−1).
   explicit KinematicReduction(std::size_t k);
   ~KinematicReduction();
@@ -49,7 +60,9 @@ class KinematicReduction {
   bool solve(std::span<const double> b, std::span<double> x);
 
   std::size_t reduced_size() const;      ///< m = n − k after the first setup
-  std::size_t reduced_nonzeros() const;  ///< structural nonzeros of S after the first setup
+  std::size_t factorized_size() const;   ///< unknowns of T, which KLU factorizes, after the first setup
+  std::size_t reduced_nonzeros() const;  ///< structural nonzeros of T after the first setup
+  std::size_t local_blocks() const;      ///< groups of further states eliminated on their own
 
  private:
   struct Impl;

@@ -124,30 +124,86 @@ TEST(KinematicReduction, RefusesMatricesWithoutTheStructure) {
 }
 
 // A zero pivot in a refactorization (the pivots of the first factorization kept) is
-// recoverable: CVODE may retry with another γ. A structural refusal is not.
-// One pair and one further state, γ = 0.5 (exact): S on (v, z) is
-// [[1 − γ J11 − γ² J10, −γ J12], [−γ J21 − γ² J20, 1 − γ J22]].
-TEST(KinematicReduction, AZeroPivotIsRecoverableAStructuralErrorIsNot) {
+// recoverable: CVODE may retry with another γ; so is a singular block of further
+// states. A structural refusal is not. γ = 0.5 (exact) throughout.
+TEST(KinematicReduction, SingularPivotsAreRecoverableAStructuralErrorIsNot) {
   const double gamma = 0.5;
-  auto jacobian_with = [](double j10, double j11) {
-    Eigen::MatrixXd j(3, 3);
-    j << 0.0, 1.0, 0.0,  //
-        j10, j11, 1.0,   //
-        -1.0, -2.0, -6.0;
+  // Two pairs, no further state: T = S = I − γ J_vv − γ² J_vq P on (v0, v1),
+  // S00 = 1 − γ J22 − γ² J20.
+  auto two_pairs = [](double j20, double j22) {
+    Eigen::MatrixXd j(4, 4);
+    j << 0.0, 0.0, 1.0, 0.0,  //
+        0.0, 0.0, 0.0, 1.0,   //
+        j20, 1.0, j22, 1.0,   //
+        -1.0, 1.0, -2.0, -6.0;
     return j;
   };
-  sim::KinematicReduction reduction(1);
-  const Sparse first(jacobian_with(-4.0, -8.0));  // S = [[6, −0.5], [1.25, 4]]: pivot S00 = 6
+  sim::KinematicReduction reduction(2);
+  const Sparse first(two_pairs(-4.0, -8.0));  // S = [[6, −0.75], [1.25, 3.75]]: pivot S00 = 6
   ASSERT_EQ(reduction.setup(first.pattern, first.values, gamma), "");
-  const Sparse singular(jacobian_with(2.0, 1.0));  // same pattern, S00 = 1 − 0.5 − 0.5 = 0 exactly
+  EXPECT_EQ(reduction.local_blocks(), 0u);
+  const Sparse singular(two_pairs(2.0, 1.0));  // same pattern, S00 = 1 − 0.5 − 0.5 = 0 exactly
   const std::string why = reduction.setup(singular.pattern, singular.values, gamma);
   EXPECT_NE(why.find("zero pivot"), std::string::npos) << why;
   EXPECT_TRUE(reduction.last_failure_recoverable());
-  Eigen::MatrixXd coupled = jacobian_with(-4.0, -8.0);
-  coupled(0, 2) = 0.3;
+  Eigen::MatrixXd coupled = two_pairs(-4.0, -8.0);
+  coupled(0, 3) = 0.3;
   const Sparse structural(coupled);
   EXPECT_NE(reduction.setup(structural.pattern, structural.values, gamma), "");
   EXPECT_FALSE(reduction.last_failure_recoverable());
+
+  // One pair and one further state z, a block of its own: S_zz = 1 − γ J22.
+  auto with_state = [](double j22) {
+    Eigen::MatrixXd j(3, 3);
+    j << 0.0, 1.0, 0.0,  //
+        -4.0, -8.0, 1.0, //
+        -1.0, -2.0, j22;
+    return j;
+  };
+  sim::KinematicReduction local(1);
+  const Sparse regular(with_state(-6.0));
+  ASSERT_EQ(local.setup(regular.pattern, regular.values, gamma), "");
+  EXPECT_EQ(local.local_blocks(), 1u);
+  EXPECT_EQ(local.factorized_size(), 1u);
+  const Sparse singular_block(with_state(2.0));  // S_zz = 1 − 0.5 · 2 = 0
+  const std::string block_why = local.setup(singular_block.pattern, singular_block.values, gamma);
+  EXPECT_NE(block_why.find("block of states 2..2 is singular"), std::string::npos) << block_why;
+  EXPECT_TRUE(local.last_failure_recoverable());
+}
+
+// Further states in groups small enough to be eliminated on their own (two of three
+// states) and in one too large for it (all coupled): the same solution either way.
+TEST(KinematicReduction, LocalBlocksAndKeptStatesSolveAlike) {
+  const std::size_t k = 4;
+  for (const std::size_t groups : {1u, 4u}) {
+    const std::size_t size = groups == 1 ? sim::KinematicReduction::kMaxLocalBlock + 2 : 3;
+    const std::size_t r = groups * size, n = 2 * k + r;
+    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::size_t i = 0; i < k; ++i) j(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k + i)) = 1.0;
+    for (std::size_t i = k; i < n; ++i)
+      for (std::size_t c = 0; c < 2 * k; ++c)
+        if (rng() % 2 == 0) j(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c)) = 30.0 * u(rng);
+    for (std::size_t i = 2 * k; i < n; ++i) {  // each group a chain: i depends on i − 1 within it
+      const std::size_t first = 2 * k + (i - 2 * k) / size * size;
+      j(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) = -200.0;
+      if (i > first) j(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i - 1)) = 80.0 * u(rng);
+      for (std::size_t c = k; c < 2 * k; ++c)  // the rates depend on the further states
+        if (rng() % 2 == 0) j(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(i)) = 10.0 * u(rng);
+    }
+    const double gamma = 0.01;
+    const Sparse sparse(j);
+    sim::KinematicReduction reduction(k);
+    ASSERT_EQ(reduction.setup(sparse.pattern, sparse.values, gamma), "");
+    EXPECT_EQ(reduction.local_blocks(), groups == 1 ? 0u : groups);
+    EXPECT_EQ(reduction.factorized_size(), groups == 1 ? k + r : k);
+    const Eigen::MatrixXd a = newton_matrix(j, gamma);
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(a.rows(), 2.0, -1.0);
+    std::vector<double> x(b.data(), b.data() + b.size());
+    ASSERT_TRUE(reduction.solve(x, x));
+    EXPECT_LT(relative_error(x, a.partialPivLu().solve(b)), 1e-10) << groups << " groups";
+  }
 }
 
 TEST(KinematicReduction, SolvesHsEmusNewtonMatrixOnFewerUnknowns) {
@@ -171,14 +227,18 @@ TEST(KinematicReduction, SolvesHsEmusNewtonMatrixOnFewerUnknowns) {
   sim::KinematicReduction reduction(system.kinematic_pairs());
   ASSERT_EQ(reduction.setup(pattern, values, gamma), "");
   EXPECT_EQ(reduction.reduced_size(), n - model.num_q());
-  EXPECT_LT(reduction.reduced_nonzeros(), pattern.nonzeros() * 2 / 3);
+  // Each yaw damper's states a block of their own, the rates kept for KLU.
+  EXPECT_EQ(reduction.local_blocks(), 4u);
+  EXPECT_EQ(reduction.factorized_size(), model.num_q());
+  EXPECT_LT(reduction.reduced_nonzeros(), pattern.nonzeros() / 3);
   std::size_t position_columns = 0;  // J_rq: entries of the q columns outside the q rows
   for (std::size_t c = 0; c < model.num_q(); ++c)
     for (std::size_t p = pattern.column_start[c]; p < pattern.column_start[c + 1]; ++p)
       position_columns += pattern.rows[p] >= model.num_q();
-  std::printf("hs_emu Newton matrix: %zu unknowns, %zu entries; reduced: %zu, %zu; J_rq %zu of %zu\n", n,
-              pattern.nonzeros(), reduction.reduced_size(), reduction.reduced_nonzeros(), position_columns,
-              reduction.reduced_size() * model.num_q());
+  std::printf("hs_emu Newton matrix: %zu unknowns, %zu entries; after the positions %zu; KLU's: %zu, %zu entries; "
+              "J_rq %zu of %zu\n",
+              n, pattern.nonzeros(), reduction.reduced_size(), reduction.factorized_size(),
+              reduction.reduced_nonzeros(), position_columns, reduction.reduced_size() * model.num_q());
   Eigen::VectorXd b(static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) b[static_cast<Eigen::Index>(i)] = model.state_info(i).typical_magnitude;
   std::vector<double> x(n), in(b.data(), b.data() + n);
