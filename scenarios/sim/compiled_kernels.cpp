@@ -3,6 +3,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "scenarios/sim/sundials_compat.hpp"
+#include "scenarios/sim/vector_clones.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,17 +14,7 @@ namespace {
 
 using Real = sun_real;
 
-// The element-wise kernels below run compiled twice, for AVX2 and for the baseline
-// x86-64 (SSE2), and the loader picks one for the machine (GCC's target_clones, an
-// ifunc): the build stays portable and the vectors get twice as wide where the CPU
-// has them. Element-wise, each result is the same product or sum in either width, so
-// the clones agree bit for bit (no reductions are cloned: a wider sum would round
-// differently, and FMA is not enabled, so nothing is contracted).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define RAILDYN_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define RAILDYN_VECTOR_CLONES
-#endif
+// The element-wise kernels below carry an AVX2 clone (vector_clones.hpp).
 
 Real* data(N_Vector v) { return NV_DATA_S(v); }
 sunindextype length(N_Vector v) { return NV_LENGTH_S(v); }

@@ -11,6 +11,8 @@
 #include <Eigen/Dense>
 #include <klu.h>
 
+#include "scenarios/sim/vector_clones.hpp"
+
 namespace raildyn::sim {
 
 namespace {
@@ -259,7 +261,7 @@ struct KinematicReduction::Impl {
   }
 
   // Each block's inverse and its Schur complement off T. A zero pivot: singular at this γ.
-  std::string eliminate_blocks() {
+  RAILDYN_VECTOR_CLONES std::string eliminate_blocks() {
     for (Block& blk : blocks) {
       blk.scratch = blk.own;
       if (!invert_small(blk.scratch, blk.inverse)) {
