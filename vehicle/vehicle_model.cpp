@@ -413,10 +413,15 @@ std::string VehicleModel::state_name(std::size_t i) const {
 
 damper::StateInfo VehicleModel::state_info(std::size_t i) const {
   if (i >= 2 * num_q_) return element_state_info_.at(i - 2 * num_q_);
-  // Typical magnitudes: 1 mm and 1 mrad displacements; their rates at 10 rad/s.
+  // Typical magnitudes: 1 mm and 1 mrad displacements, and their rates at 100 rad/s
+  // (16 Hz, the top of the bogie and wheelset modes), so that a rate's absolute
+  // tolerance (rtol times this) matches its displacement's over the band that matters.
+  // At 10 rad/s (1.6 Hz, before) the rates asked for 1e-7 m/s at rtol 1e-5, and they
+  // set the step: hs_emu hydraulic on ERRI-low track 81 697 -> 57 610 steps with the
+  // time histories as close to the rtol-1e-8 run (0.26 -> 0.20 %, bench/vehicle_bench).
   const bool velocity = i >= num_q_;
   return {state_name(i), velocity ? damper::StateKind::velocity : damper::StateKind::position,
-          velocity ? 1e-2 : 1e-3};
+          velocity ? 1e-1 : 1e-3};
 }
 
 std::optional<std::size_t> VehicleModel::dof_index(std::size_t body, Dof dof) const {
