@@ -25,6 +25,22 @@ std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
   return i;
 }
 
+// c = a b for small matrices, column by column over contiguous columns, so that it
+// vectorizes and each entry sums its terms in the same order in either clone
+// (vector_clones.hpp).
+RAILDYN_VECTOR_CLONES void multiply(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
+  const Eigen::Index rows = a.rows();
+  for (Eigen::Index j = 0; j < b.cols(); ++j) {
+    double* column = &c(0, j);
+    for (Eigen::Index i = 0; i < rows; ++i) column[i] = 0.0;
+    for (Eigen::Index l = 0; l < a.cols(); ++l) {
+      const double factor = b(l, j);
+      const double* a_column = &a(0, l);
+      for (Eigen::Index i = 0; i < rows; ++i) column[i] += a_column[i] * factor;
+    }
+  }
+}
+
 }  // namespace
 
 struct KinematicReduction::Impl {
@@ -46,7 +62,7 @@ struct KinematicReduction::Impl {
     std::vector<std::size_t> columns;  // T indices of the kept unknowns the states depend on
     Eigen::MatrixXd own, from_kept, to_kept;  // S_bb, S_bk (states × columns), S_kb (rows × states)
     Eigen::MatrixXd inverse, w, m;            // S_bb⁻¹, S_bb⁻¹ S_bk, S_kb S_bb⁻¹
-    Eigen::VectorXd update;                   // a column of S_kb S_bb⁻¹ S_bk
+    Eigen::MatrixXd update;                   // S_kb S_bb⁻¹ S_bk
     Eigen::MatrixXd scratch;                  // S_bb, eliminated while inverting
     std::vector<std::size_t> t_slots;  // T value index of (rows[i], columns[j]), column-major
   };
@@ -220,7 +236,7 @@ struct KinematicReduction::Impl {
       blk.inverse = Eigen::MatrixXd::Zero(ns, ns);
       blk.scratch = Eigen::MatrixXd::Zero(ns, ns);
       blk.w = Eigen::MatrixXd::Zero(ns, nc);
-      blk.update = Eigen::VectorXd::Zero(nr);
+      blk.update = Eigen::MatrixXd::Zero(nr, nc);
       blk.m = Eigen::MatrixXd::Zero(nr, ns);
       blk.first = local_states.size();
       local_states.insert(local_states.end(), blk.states.begin(), blk.states.end());
@@ -261,7 +277,7 @@ struct KinematicReduction::Impl {
   }
 
   // Each block's inverse and its Schur complement off T. A zero pivot: singular at this γ.
-  RAILDYN_VECTOR_CLONES std::string eliminate_blocks() {
+  std::string eliminate_blocks() {
     for (Block& blk : blocks) {
       blk.scratch = blk.own;
       if (!invert_small(blk.scratch, blk.inverse)) {
@@ -269,38 +285,13 @@ struct KinematicReduction::Impl {
         return "the block of states " + std::to_string(k + blk.states.front()) + ".." +
                std::to_string(k + blk.states.back()) + " is singular at this step";
       }
-      // W = S_bb⁻¹ S_bk, M = S_kb S_bb⁻¹ and T −= M S_bk, column by column over
-      // contiguous columns (about 1 100 multiply-adds for a hydraulic damper's block).
-      const Eigen::Index ns = blk.inverse.rows(), nr = blk.to_kept.rows(), nc = blk.from_kept.cols();
-      for (Eigen::Index j = 0; j < nc; ++j) {
-        double* w = &blk.w(0, j);
-        for (Eigen::Index i = 0; i < ns; ++i) w[i] = 0.0;
-        for (Eigen::Index l = 0; l < ns; ++l) {
-          const double f = blk.from_kept(l, j);
-          const double* inverse = &blk.inverse(0, l);
-          for (Eigen::Index i = 0; i < ns; ++i) w[i] += inverse[i] * f;
-        }
-      }
-      for (Eigen::Index l = 0; l < ns; ++l) {
-        double* m_column = &blk.m(0, l);
-        for (Eigen::Index i = 0; i < nr; ++i) m_column[i] = 0.0;
-        for (Eigen::Index p = 0; p < ns; ++p) {
-          const double f = blk.inverse(p, l);
-          const double* to_kept = &blk.to_kept(0, p);
-          for (Eigen::Index i = 0; i < nr; ++i) m_column[i] += to_kept[i] * f;
-        }
-      }
-      double* update = blk.update.data();  // one column, nr
-      for (Eigen::Index j = 0; j < nc; ++j) {
-        for (Eigen::Index i = 0; i < nr; ++i) update[i] = 0.0;
-        for (Eigen::Index l = 0; l < ns; ++l) {
-          const double f = blk.from_kept(l, j);
-          const double* m_column = &blk.m(0, l);
-          for (Eigen::Index i = 0; i < nr; ++i) update[i] += m_column[i] * f;
-        }
-        const std::size_t* slots = &blk.t_slots[static_cast<std::size_t>(j * nr)];
-        for (Eigen::Index i = 0; i < nr; ++i) t_values[slots[i]] -= update[i];
-      }
+      // W = S_bb⁻¹ S_bk, M = S_kb S_bb⁻¹ and T −= M S_bk (about 1 100 multiply-adds
+      // for a hydraulic damper's block).
+      multiply(blk.inverse, blk.from_kept, blk.w);
+      multiply(blk.to_kept, blk.inverse, blk.m);
+      multiply(blk.m, blk.from_kept, blk.update);
+      const double* update = blk.update.data();  // column-major, as t_slots
+      for (std::size_t i = 0; i < blk.t_slots.size(); ++i) t_values[blk.t_slots[i]] -= update[i];
       const auto first = static_cast<Eigen::Index>(blk.first), size = blk.inverse.rows();
       all_inverse.block(first, first, size, size) = blk.inverse;
       for (std::size_t j = 0; j < blk.columns.size(); ++j)

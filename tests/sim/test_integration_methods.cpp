@@ -82,6 +82,19 @@ sim::IntegratorOptions options(sim::IntegrationMethod method, double rtol, std::
 
 class Methods : public ::testing::TestWithParam<sim::IntegrationMethod> {};
 
+/// The largest |x − x_exact| of the oscillator (x(0) = 1, x'(0) = 0) over ten periods,
+/// at the 200 outputs every 10 ms.
+double worst_error_over_ten_periods(sim::CvodeIntegrator& integ) {
+  std::vector<double> y(2);
+  double worst = 0.0;
+  for (int k = 1; k <= 200; ++k) {
+    const double t = 0.01 * k;
+    integ.advance_to(t, y);
+    worst = std::max(worst, std::abs(y[0] - Oscillator::exact(t)));
+  }
+  return worst;
+}
+
 }  // namespace
 
 // Ten periods at rtol 1e-8: x within 1e-6 of the exact solution at every 10 ms output
@@ -90,14 +103,7 @@ TEST_P(Methods, ReproduceADampedOscillator) {
   const Oscillator system;
   const std::vector<double> y0{1.0, 0.0};
   sim::CvodeIntegrator integ(system, 0.0, y0, options(GetParam(), 1e-8, {1e-10, 1e-9}));
-  std::vector<double> y(2);
-  double worst = 0.0;
-  for (int k = 1; k <= 200; ++k) {
-    const double t = 0.01 * k;
-    integ.advance_to(t, y);
-    worst = std::max(worst, std::abs(y[0] - Oscillator::exact(t)));
-  }
-  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(worst_error_over_ten_periods(integ), 1e-6);
   if (GetParam() == sim::IntegrationMethod::adams) EXPECT_EQ(integ.stats().jacobian_evaluations, 0);
   else EXPECT_GT(integ.stats().jacobian_evaluations, 0);
 }
@@ -114,14 +120,7 @@ TEST(Methods, BdfOnTheSparsePathsReproducesTheOscillator) {
     const SparseOscillator system(Oscillator::zeta, kinematic);
     sim::CvodeIntegrator integ(system, 0.0, std::vector<double>{1.0, 0.0},
                                options(sim::IntegrationMethod::bdf, 1e-8, {1e-10, 1e-9}));
-    std::vector<double> y(2);
-    double worst = 0.0;
-    for (int k = 1; k <= 200; ++k) {
-      const double t = 0.01 * k;
-      integ.advance_to(t, y);
-      worst = std::max(worst, std::abs(y[0] - Oscillator::exact(t)));
-    }
-    EXPECT_LT(worst, 1e-6) << (kinematic ? "x eliminated" : "KLU on the whole matrix");
+    EXPECT_LT(worst_error_over_ten_periods(integ), 1e-6) << (kinematic ? "x eliminated" : "KLU on the whole matrix");
     EXPECT_GT(integ.stats().jacobian_evaluations, 0);
     EXPECT_GT(integ.stats().linear_setups, integ.stats().jacobian_evaluations);  // J kept across setups
   }
