@@ -13,6 +13,7 @@ add_library(raildyn_scenarios
   sim/cvode_integrator.cpp
   sim/compiled_kernels.cpp
   sim/kinematic_reduction.cpp
+  sim/small_dense.cpp
   sim/reduced_linear_solver.cpp
   sim/sparsity_pattern.cpp
   sim/grouped_jacobian.cpp

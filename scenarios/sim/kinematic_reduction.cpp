@@ -11,7 +11,7 @@
 #include <Eigen/Dense>
 #include <klu.h>
 
-#include "scenarios/sim/vector_clones.hpp"
+#include "scenarios/sim/small_dense.hpp"
 
 namespace raildyn::sim {
 
@@ -23,22 +23,6 @@ constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
-}
-
-// c = a b for small matrices, column by column over contiguous columns, so that it
-// vectorizes and each entry sums its terms in the same order in either clone
-// (vector_clones.hpp).
-RAILDYN_VECTOR_CLONES void multiply(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
-  const Eigen::Index rows = a.rows();
-  for (Eigen::Index j = 0; j < b.cols(); ++j) {
-    double* column = &c(0, j);
-    for (Eigen::Index i = 0; i < rows; ++i) column[i] = 0.0;
-    for (Eigen::Index l = 0; l < a.cols(); ++l) {
-      const double factor = b(l, j);
-      const double* a_column = &a(0, l);
-      for (Eigen::Index i = 0; i < rows; ++i) column[i] += a_column[i] * factor;
-    }
-  }
 }
 
 }  // namespace
@@ -287,9 +271,9 @@ struct KinematicReduction::Impl {
       }
       // W = S_bb⁻¹ S_bk, M = S_kb S_bb⁻¹ and T −= M S_bk (about 1 100 multiply-adds
       // for a hydraulic damper's block).
-      multiply(blk.inverse, blk.from_kept, blk.w);
-      multiply(blk.to_kept, blk.inverse, blk.m);
-      multiply(blk.m, blk.from_kept, blk.update);
+      multiply_small(blk.inverse, blk.from_kept, blk.w);
+      multiply_small(blk.to_kept, blk.inverse, blk.m);
+      multiply_small(blk.m, blk.from_kept, blk.update);
       const double* update = blk.update.data();  // column-major, as t_slots
       for (std::size_t i = 0; i < blk.t_slots.size(); ++i) t_values[blk.t_slots[i]] -= update[i];
       const auto first = static_cast<Eigen::Index>(blk.first), size = blk.inverse.rows();
@@ -300,34 +284,6 @@ struct KinematicReduction::Impl {
         all_m.block(static_cast<Eigen::Index>(blk.rows[i]), first, 1, size) = blk.m.row(static_cast<Eigen::Index>(i));
     }
     return {};
-  }
-
-  // inverse = a⁻¹ for a small square a (at most kMaxLocalBlock; a is overwritten), by
-  // Gauss–Jordan elimination with partial pivoting; false for a zero or non-finite pivot.
-  // Written out because Eigen's dynamic-size PartialPivLU and inverse() carry a
-  // general-size machinery that dominated at 4 × 4 (hs_emu, callgrind: the blocks'
-  // elimination 0.69e9 -> 0.65e9 instructions over the run, the inversion itself 0.12e9).
-  static bool invert_small(Eigen::MatrixXd& a, Eigen::MatrixXd& inverse) {
-    const Eigen::Index n = a.rows();
-    inverse.setIdentity();
-    for (Eigen::Index c = 0; c < n; ++c) {
-      Eigen::Index pivot = c;
-      for (Eigen::Index r = c + 1; r < n; ++r)
-        if (std::abs(a(r, c)) > std::abs(a(pivot, c))) pivot = r;
-      if (a(pivot, c) == 0.0 || !std::isfinite(a(pivot, c))) return false;
-      a.row(c).swap(a.row(pivot));
-      inverse.row(c).swap(inverse.row(pivot));
-      const double scale = 1.0 / a(c, c);
-      a.row(c) *= scale;
-      inverse.row(c) *= scale;
-      for (Eigen::Index r = 0; r < n; ++r) {
-        if (r == c || a(r, c) == 0.0) continue;
-        const double factor = a(r, c);
-        a.row(r) -= factor * a.row(c);
-        inverse.row(r) -= factor * inverse.row(c);
-      }
-    }
-    return true;
   }
 
   std::string factorize() {

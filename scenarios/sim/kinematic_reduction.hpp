@@ -9,9 +9,9 @@
 //
 // Then the further states that couple only among a small group (at most
 // kMaxLocalBlock: an element's own states, as each yaw damper's) are eliminated
-// too: each group's block S_bb is factorized on its own (dense, partial pivoting)
-// and S_kb S_bb⁻¹ S_bk taken off the matrix T of the unknowns kept, which KLU
-// factorizes. On hs_emu with hydraulic dampers: 42 unknowns after the positions,
+// too: each group's block S_bb is inverted on its own (Gauss–Jordan with partial
+// pivoting, small_dense.hpp) and S_kb S_bb⁻¹ S_bk taken off the matrix T of the
+// unknowns kept, which KLU factorizes. On hs_emu with hydraulic dampers: 42 unknowns after the positions,
 // T on the 26 rates with the 16 damper states in four blocks of four (figures in
 // bench/vehicle_bench and the README). The blocks' pivots are their own: a block
 // singular at some γ (its states' own dynamics at h γ λ = 1) is a recoverable
@@ -53,7 +53,7 @@ class KinematicReduction {
   /// S). A new pattern (compared with the last one at every call) rebuilds the reduction.
   std::string setup(const SparsityPattern& pattern, std::span<const double> jacobian, double gamma);
   /// Whether the last failed setup may succeed with another γ (a zero pivot in the
-  /// refactorization), not a structural or analysis failure.
+  /// refactorization, a singular block), not a structural or analysis failure.
   bool last_failure_recoverable() const;
   /// Solves (I − γJ) x = b for the J and γ of the last successful setup. x and b may
   /// alias. Returns false if no setup succeeded or KLU's solve failed.

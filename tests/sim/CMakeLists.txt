@@ -16,3 +16,7 @@ raildyn_add_test(test_kinematic_reduction
   SOURCES test_kinematic_reduction.cpp
   LIBS raildyn_scenarios
   LABELS sim)
+raildyn_add_test(test_small_dense
+  SOURCES test_small_dense.cpp
+  LIBS raildyn_scenarios
+  LABELS sim)
