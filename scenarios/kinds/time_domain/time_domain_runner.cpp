@@ -23,6 +23,10 @@ struct Recorder {
   void sample(const Workspace& ws, std::span<const double> y) {
     for (std::size_t k = 0; k < getters.size(); ++k) channels[k].values.push_back(getters[k](ws, y));
   }
+  /// Room for `samples` values in every channel, so that sampling never reallocates.
+  void reserve(std::size_t samples) {
+    for (Channel& c : channels) c.values.reserve(samples);
+  }
 };
 
 constexpr std::array<const char*, 2> kSides{"left", "right"};
@@ -159,8 +163,12 @@ TimeDomainResult run_time_domain(const TimeDomainScenario& sc) {
       vehicle_run::absolute_tolerances(model, sc.solver.relative_tolerance, sc.solver.absolute_tolerance_factor);
   o.max_step = sc.solver.max_step;
   o.max_steps_per_output = sc.solver.max_steps_per_output;
-  sample(0.0);
   const auto n = static_cast<long>(std::floor(sc.duration * sc.sample_rate + 1e-9));
+  rec.reserve(static_cast<std::size_t>(n) + 1);
+  out.time.reserve(static_cast<std::size_t>(n) + 1);
+  out.s.reserve(static_cast<std::size_t>(n) + 1);
+  out.speed.reserve(static_cast<std::size_t>(n) + 1);
+  sample(0.0);
   const auto start = std::chrono::steady_clock::now();
   sim::CvodeIntegrator integ(system, 0.0, y, o);
   try {
