@@ -280,10 +280,11 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<c
     s.grouped->set_refresh_columns(system.fast_states());
     const std::size_t k = system.kinematic_pairs();
     if (k > 0) {
-      // q̇ = v eliminated before KLU (kinematic_reduction.hpp), the Newton matrix kept as
-      // J and γ by our linear-system function (reduced_linear_solver.hpp). hs_emu hydraulic (bench/vehicle_bench, callgrind over the run): KLU on 42
-      // instead of 68 unknowns took klu_l_refactor 1.84e9 -> 1.25e9 and the KLU solves
-      // 1.99e9 -> 1.20e9 instructions, less 0.6e9 for the elimination's own product.
+      // The positions and each element's own states eliminated before KLU
+      // (kinematic_reduction.hpp), the Newton matrix kept as J and γ by our
+      // linear-system function (reduced_linear_solver.hpp). hs_emu hydraulic
+      // (bench/vehicle_bench, callgrind over the run): KLU on 26 instead of 68 unknowns,
+      // klu_l_refactor 1.84e9 -> 0.43e9 and the KLU solves 1.99e9 -> 0.56e9 instructions.
       s.jac = make_kinematic_newton_matrix(s.ctx, s.grouped->pattern());
       s.solver = make_reduced_linear_solver(s.ctx, k, &s.callback_exception);
       if (!s.jac || !s.solver) throw std::runtime_error("make_reduced_linear_solver failed");
