@@ -26,12 +26,33 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# Modules; dependencies run one way: damper, wheelrail, track -> vehicle -> scenarios.
+# One static library per layer folder. raildyn_module records each module's folder and
+# the modules it may include (its DEPENDS); tests/layers/check_includes.py reads that
+# manifest and fails on an include the module did not declare, so CMake's link list is
+# the one statement of which way the dependencies run:
+#   damper, wheelrail, track -> vehicle -> scenarios/input -> scenarios/kinds/* -> registry -> cli
+#   scenarios/sim, scenarios/criteria, scenarios/results depend on nothing of ours.
+set_property(GLOBAL PROPERTY RAILDYN_MODULES "")
+function(raildyn_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_DEPENDS} ${ARG_PUBLIC_LIBS} PRIVATE raildyn_warnings ${ARG_PRIVATE_LIBS})
+  file(RELATIVE_PATH dir ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  string(REPLACE ";" " " deps "${ARG_DEPENDS}")
+  set_property(GLOBAL APPEND PROPERTY RAILDYN_MODULES "${name} ${dir} : ${deps}")
+endfunction()
+
 add_subdirectory(damper)
 add_subdirectory(wheelrail)
 add_subdirectory(track)
 add_subdirectory(vehicle)
 add_subdirectory(scenarios)
+
+# The module manifest: one line per module, "target folder : declared dependencies".
+get_property(raildyn_modules GLOBAL PROPERTY RAILDYN_MODULES)
+list(JOIN raildyn_modules "\n" raildyn_modules_text)
+file(WRITE ${PROJECT_BINARY_DIR}/raildyn_modules.txt "${raildyn_modules_text}\n")
 
 if(RAILDYN_BUILD_TESTS)
   enable_testing()

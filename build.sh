@@ -14,7 +14,7 @@ cmake --preset default >/dev/null
 cmake --build --preset default -j "$(nproc)"
 if [ "$what" = demo ]; then
   mkdir -p results
-  ./build/release/scenarios/raildyn run scenarios/hunting/hs_emu_hydraulic_vs_maxwell.yaml -o results/hs_emu_hydraulic_vs_maxwell.h5
+  ./build/release/scenarios/raildyn run scenarios/data/hunting/hs_emu_hydraulic_vs_maxwell.yaml -o results/hs_emu_hydraulic_vs_maxwell.h5
   ./build/release/scenarios/raildyn plot results/hs_emu_hydraulic_vs_maxwell.h5 -o results/hs_emu_hydraulic_vs_maxwell_plots
 else
   ctest --preset default

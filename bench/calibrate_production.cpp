@@ -236,7 +236,7 @@ void print(const char* title, const HydraulicDamperParams& params, const Vector&
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string file = argc > 1 ? argv[1] : RAILDYN_SOURCE_DIR "/scenarios/dampers/production.yaml";
+  const std::string file = argc > 1 ? argv[1] : RAILDYN_SOURCE_DIR "/scenarios/data/dampers/production.yaml";
   const int max_evaluations = argc > 2 ? std::max(10, std::atoi(argv[2])) : 500;  // per stage
   const auto loaded = raildyn::input::load_damper_file(file);
   const auto base = std::get<HydraulicDamperParams>(loaded.params);

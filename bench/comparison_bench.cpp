@@ -1,4 +1,4 @@
-// Benchmark of the damper comparison: the full scenarios/rig/maxwell_vs_hydraulic.yaml
+// Benchmark of the damper comparison: the full scenarios/data/rig/maxwell_vs_hydraulic.yaml
 // (four hydraulic dampers and five Maxwell elements over the pinned matrix), timed
 // at the scenario's tolerance; the cost of a hydraulic damper against a Maxwell
 // element measured in the same process (wall time per damper-case of each type);
@@ -14,7 +14,7 @@
 #include <string>
 
 #include "scenarios/kinds/damper_comparison/comparison_runner.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 
 namespace {
 
@@ -43,7 +43,7 @@ double time_of_type(const rig::RigScenario& all, bool hydraulic, int repetitions
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string file = argc > 1 ? argv[1] : RAILDYN_SOURCE_DIR "/scenarios/rig/maxwell_vs_hydraulic.yaml";
+  const std::string file = argc > 1 ? argv[1] : RAILDYN_SOURCE_DIR "/scenarios/data/rig/maxwell_vs_hydraulic.yaml";
   const int repetitions = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
   auto loaded = load_scenario(file, {});
   auto scenario = std::get<comparison::ComparisonScenario>(loaded.scenario);

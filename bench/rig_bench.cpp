@@ -1,5 +1,5 @@
 // Benchmark of the damper rig: the paper's pinned matrix on the three base
-// orifices (scenarios/rig/paper_matrix.yaml), timed at the scenario's
+// orifices (scenarios/data/rig/paper_matrix.yaml), timed at the scenario's
 // tolerance, with an accuracy gate against an rtol = 1e-9 run: every peak
 // force within 0.5 %. Prints wall time, steps and evaluations; exit 1 if the
 // gate fails. Usage: rig_bench [scenario.yaml] [repetitions]
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "scenarios/kinds/damper_rig/rig_runner.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 
 namespace {
 
@@ -21,7 +21,7 @@ double seconds_of(const std::chrono::steady_clock::duration& d) { return std::ch
 
 int main(int argc, char** argv) {
   using namespace raildyn;
-  const std::string file = argc > 1 ? argv[1] : RAILDYN_SOURCE_DIR "/scenarios/rig/paper_matrix.yaml";
+  const std::string file = argc > 1 ? argv[1] : RAILDYN_SOURCE_DIR "/scenarios/data/rig/paper_matrix.yaml";
   const int repetitions = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
   auto loaded = load_scenario(file, {});
   auto scenario = std::get<rig::RigScenario>(loaded.scenario);

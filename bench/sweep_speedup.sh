@@ -4,12 +4,12 @@
 # gate: the two CSV tables are identical byte for byte (the cases are independent
 # child processes, so parallelism must not change a digit). Exit 1 if they differ.
 # Usage: bench/sweep_speedup.sh [raildyn binary] [sweep.yaml] [N]
-#   default: build/release/scenarios/raildyn, scenarios/sweep/hs_emu_speeds_time_domain.yaml, 2
+#   default: build/release/scenarios/raildyn, scenarios/data/sweep/hs_emu_speeds_time_domain.yaml, 2
 # Run it on an otherwise idle machine: the figure is a wall-time ratio.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 raildyn="$(realpath "${1:-$here/build/release/scenarios/raildyn}")"
-sweep="$(realpath "${2:-$here/scenarios/sweep/hs_emu_speeds_time_domain.yaml}")"
+sweep="$(realpath "${2:-$here/scenarios/data/sweep/hs_emu_speeds_time_domain.yaml}")"
 jobs="${3:-2}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   double hydraulic_cost = 0.0, maxwell_cost = 0.0;
   for (const std::string& variant : variants) {
     time_domain::TimeDomainScenario s;
-    s.vehicle = input::load_vehicle_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/vehicles/hs_emu.yaml",
+    s.vehicle = input::load_vehicle_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/vehicles/hs_emu.yaml",
                                          {{"yaw_damper", variant}});
     s.vehicle.options.gauge_tables = true;  // the ERRI spectrum has a gauge channel
     s.vehicle_name = variant;

@@ -1,9 +1,4 @@
-# Hydraulic and Maxwell damper models. Depends on Eigen only.
-add_library(raildyn_damper
-  fluid.cpp
-  orifice.cpp
-  hydraulic_damper.cpp
-  maxwell_damper.cpp
-)
-target_include_directories(raildyn_damper PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(raildyn_damper PUBLIC Eigen3::Eigen PRIVATE raildyn_warnings)
+# Hydraulic and Maxwell damper models and the hydraulic damper's rest state. Eigen only.
+raildyn_module(raildyn_damper
+  SOURCES fluid.cpp orifice.cpp hydraulic_damper.cpp maxwell_damper.cpp damper_rest_state.cpp
+  PUBLIC_LIBS Eigen3::Eigen)

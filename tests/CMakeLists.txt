@@ -16,3 +16,9 @@ add_subdirectory(track)
 add_subdirectory(vehicle)
 add_subdirectory(scenarios)
 add_subdirectory(sim)
+
+# The layering: every include of a module stays within what its CMakeLists declares.
+add_test(NAME layers_includes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.py
+                 ${PROJECT_BINARY_DIR}/raildyn_modules.txt ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers_includes PROPERTIES LABELS layers)

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "damper/hydraulic_damper.hpp"
-#include "vehicle/damper_rest_state.hpp"
+#include "damper/damper_rest_state.hpp"
 #include "vehicle/force_elements/yaw_damper.hpp"
 
 namespace raildyn::vehicle {

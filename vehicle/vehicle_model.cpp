@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "vehicle/contact_table_cache.hpp"
+#include "wheelrail/contact_table_cache.hpp"
 
 namespace raildyn::vehicle {
 

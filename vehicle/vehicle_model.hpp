@@ -23,7 +23,7 @@
 #include "damper/force_element.hpp"
 #include "track/irregularity.hpp"
 #include "track/layout.hpp"
-#include "vehicle/contact_tables.hpp"
+#include "wheelrail/contact_tables.hpp"
 #include "vehicle/vehicle_params.hpp"
 #include "vehicle/wheelset_contact.hpp"
 

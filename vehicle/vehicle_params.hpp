@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "vehicle/body.hpp"
-#include "vehicle/contact_tables.hpp"
+#include "wheelrail/contact_tables.hpp"
 #include "vehicle/force_elements/element_params.hpp"
 #include "vehicle/marker.hpp"
 

@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 
 #include "vehicle/body.hpp"
-#include "vehicle/contact_tables.hpp"
+#include "wheelrail/contact_tables.hpp"
 #include "wheelrail/creep_law.hpp"
 #include "wheelrail/creepage.hpp"
 

@@ -13,8 +13,8 @@
 #include "scenarios/cli/run_support.hpp"
 #include "scenarios/cli/setup_commands.hpp"
 #include "scenarios/kinds/eigen/eigen_report.hpp"
-#include "scenarios/scenario_file.hpp"
-#include "scenarios/summary_keys.hpp"
+#include "scenarios/registry/scenario_file.hpp"
+#include "scenarios/registry/summary_keys.hpp"
 
 #include <spawn.h>
 #include <sys/wait.h>

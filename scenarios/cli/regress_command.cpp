@@ -17,7 +17,7 @@
 #include "scenarios/cli/commands.hpp"
 #include "scenarios/cli/exit_codes.hpp"
 #include "scenarios/cli/run_support.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 
 namespace raildyn::cli {
 namespace {

@@ -3,8 +3,8 @@
 #include "scenarios/cli/exit_codes.hpp"
 #include "scenarios/cli/run_kinds.hpp"
 #include "scenarios/cli/run_support.hpp"
-#include "scenarios/kinds/comparison/hunting_comparison_report.hpp"
-#include "scenarios/kinds/comparison/hunting_comparison_writer.hpp"
+#include "scenarios/kinds/hunting_comparison/hunting_comparison_report.hpp"
+#include "scenarios/kinds/hunting_comparison/hunting_comparison_writer.hpp"
 
 namespace raildyn::cli {
 

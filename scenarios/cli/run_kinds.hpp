@@ -12,11 +12,11 @@
 #include "scenarios/cli/run_support.hpp"
 #include "scenarios/kinds/stability/stability_runner.hpp"
 #include "scenarios/kinds/stability/stability_scenario.hpp"
-#include "scenarios/kinds/comparison/hunting_comparison_scenario.hpp"
+#include "scenarios/kinds/hunting_comparison/hunting_comparison_scenario.hpp"
 #include "scenarios/kinds/time_domain/time_domain_scenario.hpp"
 #include "scenarios/kinds/curving/curving_scenario.hpp"
 #include "scenarios/kinds/ride/ride_scenario.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 
 namespace raildyn::cli {
 

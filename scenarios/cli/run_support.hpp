@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "scenarios/input/damper_loader.hpp"
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/damper_rig/rig_runner.hpp"
 #include "scenarios/kinds/damper_rig/rig_scenario.hpp"
 #include <nlohmann/json.hpp>
 
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 
 namespace raildyn::cli {
 

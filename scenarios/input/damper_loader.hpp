@@ -1,5 +1,5 @@
 #pragma once
-// Damper component files (`scenarios/dampers/*.yaml`): `type:` picks the model,
+// Damper component files (`scenarios/data/dampers/*.yaml`): `type:` picks the model,
 // then that model's field list reads, validates and writes back its parameters.
 
 #include "damper/hydraulic_damper_params.hpp"

@@ -12,11 +12,7 @@
 #include <fmt/format.h>
 
 #include "scenarios/input/damper_loader.hpp"
-#include "scenarios/kinds/contact/contact_loader.hpp"
-#include "wheelrail/conical.hpp"
-#include "wheelrail/profile_file.hpp"
-#include "wheelrail/rail_60e1.hpp"
-#include "wheelrail/s1002.hpp"
+#include "scenarios/input/wheelrail_reader.hpp"
 
 namespace raildyn::input {
 namespace {
@@ -261,57 +257,6 @@ std::optional<DamperParams> read_yaw_damper_choice(Reader& r) {
   return params;
 }
 
-std::shared_ptr<const wr::Profile> read_profile_file(Reader& r) {
-  std::string file;
-  r.field("file", file);
-  wr::ProfileFileOptions options;
-  r.optional("max_gap", options.max_gap, Kind::length, Check::positive());
-  if (file.empty()) return nullptr;
-  try {
-    return wr::read_profile_file(r.resolve_path(file).string(), options);
-  } catch (const std::runtime_error& e) {
-    r.error("file", e.what());
-    return nullptr;
-  }
-}
-
-enum class WheelKind { s1002, conical, file };
-enum class RailKind { rail_60e1, file };
-
-std::shared_ptr<const wr::Profile> read_wheel(Reader r) {
-  WheelKind kind = WheelKind::s1002;
-  r.choice("profile", kind,
-           std::array{Choice<WheelKind>{"s1002", WheelKind::s1002}, Choice<WheelKind>{"conical", WheelKind::conical},
-                      Choice<WheelKind>{"file", WheelKind::file}});
-  if (kind == WheelKind::s1002) return wr::make_s1002();
-  if (kind == WheelKind::file) return read_profile_file(r);
-  wr::ConicalWheelParams p;
-  r.optional("slope", p.slope, Kind::dimensionless, Check::positive());
-  r.optional("s_min", p.s_min, Kind::length);
-  r.optional("s_max", p.s_max, Kind::length);
-  try {
-    return wr::make_conical_wheel(p);
-  } catch (const std::invalid_argument& e) {
-    r.error("profile", e.what());
-    return nullptr;
-  }
-}
-
-std::shared_ptr<const wr::Profile> read_rail(Reader r) {
-  RailKind kind = RailKind::rail_60e1;
-  r.choice("profile", kind,
-           std::array{Choice<RailKind>{"60e1", RailKind::rail_60e1}, Choice<RailKind>{"file", RailKind::file}});
-  return kind == RailKind::file ? read_profile_file(r) : wr::make_rail_60e1();
-}
-
-wr::Grid read_grid(Reader r, wr::Grid grid) {
-  r.optional("first", grid.first, Kind::length);
-  r.optional("last", grid.last, Kind::length);
-  r.optional("count", grid.count, Check::at_least(2));
-  if (!(grid.last > grid.first)) r.error("last", "expected last > first");
-  return grid;
-}
-
 /// `creep_law: {type: ..., <that law's fields>}`; the material is the wheel_rail one.
 void read_creep_law(Reader r, wr::CreepLawParams& law, const wr::ElasticMaterial& material) {
   std::string type(std::visit([](const auto& p) { return p.type; }, law));
@@ -346,22 +291,22 @@ void read_creep_law(Reader r, wr::CreepLawParams& law, const wr::ElasticMaterial
 }
 
 void read_wheel_rail(Reader r, v::WheelRailParams& p) {
-  p.wheelset.wheel_left = p.wheelset.wheel_right = read_wheel(r.child("wheel"));
-  p.track.rail_left = p.track.rail_right = read_rail(r.child("rail"));
+  Reader wheel = r.child("wheel");
+  p.wheelset.wheel_left = p.wheelset.wheel_right = read_wheel_profile(wheel);
+  Reader rail = r.child("rail");
+  p.track.rail_left = p.track.rail_right = read_rail_profile(rail);
   r.optional("nominal_radius", p.wheelset.nominal_radius, Kind::length, Check::positive());
   r.optional("back_to_back", p.wheelset.back_to_back, Kind::length, Check::positive());
   r.optional("taping_line_offset", p.wheelset.taping_line_offset, Kind::length, Check::positive());
   r.optional("gauge", p.track.gauge, Kind::length, Check::positive());
   r.optional("gauge_depth", p.track.gauge_depth, Kind::length, Check::positive());
-  std::string inclination = "1/40";
-  r.optional("inclination", inclination);
-  if (const auto slope = contact::parse_slope(inclination)) p.track.inclination = *slope;
-  else r.error("inclination", fmt::format("expected a ratio such as 1/40 or 1:40, or a slope such as 0.025, got '{}'",
-                                          inclination));
+  read_inclination(r, p.track.inclination);
   r.optional("scan_step", p.search.scan_step, Kind::length, Check::positive());
   r.optional("two_point_tolerance", p.search.two_point_tolerance, Kind::length, Check::positive());
-  p.lateral_grid = read_grid(r.child("lateral_grid"), p.lateral_grid);
-  p.gauge_grid = read_grid(r.child("gauge_grid"), p.gauge_grid);
+  Reader lateral_grid = r.child("lateral_grid");
+  p.lateral_grid = read_length_grid(lateral_grid, p.lateral_grid);
+  Reader gauge_grid = r.child("gauge_grid");
+  p.gauge_grid = read_length_grid(gauge_grid, p.gauge_grid);
   Reader m = r.child("material");
   m.optional("youngs_modulus", p.material.youngs_modulus, Kind::modulus, Check::positive());
   m.optional("poisson_ratio", p.material.poisson_ratio, Kind::dimensionless, Check::in_range(0.0, 0.5));

@@ -1,5 +1,5 @@
 #pragma once
-// Vehicle component files (`scenarios/vehicles/*.yaml`): the car body, a bogie
+// Vehicle component files (`scenarios/data/vehicles/*.yaml`): the car body, a bogie
 // template placed at each bogie centre (left-side hard points, mirrored to the
 // right), wheelsets, the force elements by `type:`, the wheel/rail pair and the
 // model options. The field list in the .cpp is the schema.

@@ -42,7 +42,7 @@ SolverFailure::SolverFailure(double time, std::string state, std::string reason)
       reason_(std::move(reason)) {}
 
 struct CvodeIntegrator::Impl {
-  const OdeSystem& system;
+  const FirstOrderSystem& system;
   std::size_t n;
   SUNContext ctx = nullptr;
   void* mem = nullptr;
@@ -70,7 +70,7 @@ struct CvodeIntegrator::Impl {
   double rejected_time = 0.0;
   std::vector<double> rejected_state;
 
-  Impl(const OdeSystem& s) : system(s), n(s.size()) {}
+  Impl(const FirstOrderSystem& s) : system(s), n(s.size()) {}
   ~Impl() {
     if (mem) CVodeFree(&mem);
     if (solver) SUNLinSolFree(solver);
@@ -104,7 +104,7 @@ struct CvodeIntegrator::Impl {
   // the 16 damper-state columns (then 16 right-hand sides, not 52) took the run from
   // 182 712 to about 147 000 RHS with the same steps and failures (bench/vehicle_bench);
   // the vehicle now differences those columns by re-evaluating the dampers alone
-  // (OdeSystem::rhs_fast_perturbed). It changes only how fast Newton converges, not
+  // (FirstOrderSystem::rhs_fast_perturbed). It changes only how fast Newton converges, not
   // what it converges to.
   // The difference steps are CVODE's own (cvLsDenseDQJac,
   // cvLsBandDQJac): h_j = max(sqrt(ε)|y_j|, h_min/w_j) with w the error weights and
@@ -227,7 +227,7 @@ struct CvodeIntegrator::Impl {
   }
 };
 
-CvodeIntegrator::CvodeIntegrator(const OdeSystem& system, double t0, std::span<const double> y0,
+CvodeIntegrator::CvodeIntegrator(const FirstOrderSystem& system, double t0, std::span<const double> y0,
                                  const IntegratorOptions& options)
     : impl_(std::make_unique<Impl>(system)), t_(t0) {
   Impl& s = *impl_;

@@ -1,5 +1,5 @@
 #pragma once
-// Variable-order integration of an OdeSystem with SUNDIALS CVODE. BDF (the
+// Variable-order integration of an FirstOrderSystem with SUNDIALS CVODE. BDF (the
 // default): systems without a Jacobian pattern get the dense direct solver and
 // CVODE's difference-quotient Jacobian; with a pattern, the KLU sparse solver and
 // the Jacobian by grouped differences over the pattern (grouped_jacobian.hpp).
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/sim/ode_system.hpp"
+#include "scenarios/sim/first_order_system.hpp"
 
 namespace raildyn::sim {
 
@@ -46,7 +46,7 @@ struct IntegratorStats {
   long nonlinear_convergence_failures = 0;
   long nonlinear_iterations = 0;     ///< Newton or fixed-point iterations
   long linear_setups = 0;            ///< iteration matrices I − γJ formed and factorized (BDF)
-  /// Jacobian columns' evaluations by the system's local path (OdeSystem::rhs_fast_perturbed:
+  /// Jacobian columns' evaluations by the system's local path (FirstOrderSystem::rhs_fast_perturbed:
   /// on a vehicle, the yaw dampers alone), not counted in rhs_evaluations.
   long local_rhs_evaluations = 0;
   IntegratorStats& operator+=(const IntegratorStats& other);
@@ -69,7 +69,7 @@ class SolverFailure : public std::runtime_error {
 class CvodeIntegrator {
  public:
   /// Starts at (t0, y0). Throws std::invalid_argument on inconsistent options.
-  CvodeIntegrator(const OdeSystem& system, double t0, std::span<const double> y0,
+  CvodeIntegrator(const FirstOrderSystem& system, double t0, std::span<const double> y0,
                   const IntegratorOptions& options);
   ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;

@@ -11,7 +11,7 @@ GroupedDifferenceJacobian::GroupedDifferenceJacobian(SparsityPattern pattern)
   for (std::size_t j = 0; j < pattern_.size; ++j) group_columns_[groups.group_of[j]].push_back(j);
 }
 
-RhsStatus GroupedDifferenceJacobian::evaluate(const OdeSystem& system, double t, std::span<const double> y,
+RhsStatus GroupedDifferenceJacobian::evaluate(const FirstOrderSystem& system, double t, std::span<const double> y,
                                               std::span<const double> f0, std::span<const double> increments,
                                               std::span<double> values) {
   last_values_.assign(pattern_.nonzeros(), 0.0);
@@ -36,7 +36,7 @@ void GroupedDifferenceJacobian::set_refresh_columns(const std::vector<std::size_
   for (std::size_t j : others) other_groups_[other.group_of[j]].push_back(j);
 }
 
-RhsStatus GroupedDifferenceJacobian::refresh(const OdeSystem& system, double t, std::span<const double> y,
+RhsStatus GroupedDifferenceJacobian::refresh(const FirstOrderSystem& system, double t, std::span<const double> y,
                                              std::span<const double> f0, std::span<const double> increments,
                                              std::span<double> values) {
   if (last_values_.empty()) return evaluate(system, t, y, f0, increments, values);
@@ -46,14 +46,14 @@ RhsStatus GroupedDifferenceJacobian::refresh(const OdeSystem& system, double t, 
   return status;
 }
 
-bool GroupedDifferenceJacobian::begin_local(const OdeSystem& system, double t, std::span<const double> y) {
+bool GroupedDifferenceJacobian::begin_local(const FirstOrderSystem& system, double t, std::span<const double> y) {
   const bool local = system.begin_fast_perturbations(t, y);
   rhs_calls_ += local;  // the base evaluation (a system without the local path evaluates nothing)
   return local;
 }
 
 RhsStatus GroupedDifferenceJacobian::evaluate_groups(const std::vector<std::vector<std::size_t>>& groups,
-                                                     const OdeSystem& system, double t, std::span<const double> y,
+                                                     const FirstOrderSystem& system, double t, std::span<const double> y,
                                                      std::span<const double> f0, std::span<const double> increments,
                                                      bool local) {
   std::copy(y.begin(), y.end(), y_perturbed_.begin());

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "scenarios/sim/ode_system.hpp"
+#include "scenarios/sim/first_order_system.hpp"
 #include "scenarios/sim/sparsity_pattern.hpp"
 
 namespace raildyn::sim {
@@ -24,18 +24,18 @@ class GroupedDifferenceJacobian {
   /// h_j = increments[j] in the unit of y_j and f0 = f(t, y). Calls system.rhs
   /// group_count() times; returns the first status that is not ok (values are
   /// then unspecified) or ok.
-  RhsStatus evaluate(const OdeSystem& system, double t, std::span<const double> y, std::span<const double> f0,
+  RhsStatus evaluate(const FirstOrderSystem& system, double t, std::span<const double> y, std::span<const double> f0,
                      std::span<const double> increments, std::span<double> values);
 
   /// The columns refresh() recomputes (the system's fast states), grouped among
   /// themselves. When the system offers its local path at (t, y)
-  /// (OdeSystem::begin_fast_perturbations), evaluate() and refresh() difference these
+  /// (FirstOrderSystem::begin_fast_perturbations), evaluate() and refresh() difference these
   /// columns with rhs_fast_perturbed() and evaluate() the others in their own groups.
   void set_refresh_columns(const std::vector<std::size_t>& columns);
   std::size_t refresh_group_count() const { return refresh_groups_.size(); }
   /// As evaluate() for the refresh columns only; the other columns keep the
   /// values of the last evaluate() (values gets them all).
-  RhsStatus refresh(const OdeSystem& system, double t, std::span<const double> y, std::span<const double> f0,
+  RhsStatus refresh(const FirstOrderSystem& system, double t, std::span<const double> y, std::span<const double> f0,
                     std::span<const double> increments, std::span<double> values);
 
   /// Calls so far of system.rhs (counting a begin_fast_perturbations that returned
@@ -45,10 +45,10 @@ class GroupedDifferenceJacobian {
 
  private:
   SparsityPattern pattern_;
-  RhsStatus evaluate_groups(const std::vector<std::vector<std::size_t>>& groups, const OdeSystem& system, double t,
+  RhsStatus evaluate_groups(const std::vector<std::vector<std::size_t>>& groups, const FirstOrderSystem& system, double t,
                             std::span<const double> y, std::span<const double> f0, std::span<const double> increments,
                             bool local);
-  bool begin_local(const OdeSystem& system, double t, std::span<const double> y);
+  bool begin_local(const FirstOrderSystem& system, double t, std::span<const double> y);
   std::vector<std::vector<std::size_t>> group_columns_;  // columns of each group
   std::vector<std::vector<std::size_t>> refresh_groups_;  // the refresh columns, grouped
   std::vector<std::vector<std::size_t>> other_groups_;    // the other columns, grouped among themselves

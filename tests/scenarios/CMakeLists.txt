@@ -91,15 +91,15 @@ raildyn_add_test(test_sweep_expect_regress
 add_dependencies(test_sweep_expect_regress raildyn)
 target_compile_definitions(test_sweep_expect_regress PRIVATE RAILDYN_CLI="$<TARGET_FILE:raildyn>")
 
-# The regression suite (scenarios/regression/, see its NOTES.md): the scenarios labelled
+# The regression suite (scenarios/data/regression/, see its NOTES.md): the scenarios labelled
 # `fast` run in the normal suite (CTest label regression, a few seconds); all of them with
 # -DRAILDYN_REGRESSION_FULL=ON (CTest label regression_full: `ctest -L regression_full`),
-# or by hand: raildyn regress scenarios/regression -j 2.
+# or by hand: raildyn regress scenarios/data/regression -j 2.
 add_test(NAME regression_fast
-         COMMAND raildyn regress ${PROJECT_SOURCE_DIR}/scenarios/regression --label fast -j 2)
+         COMMAND raildyn regress ${PROJECT_SOURCE_DIR}/scenarios/data/regression --label fast -j 2)
 set_tests_properties(regression_fast PROPERTIES LABELS regression TIMEOUT 120)
 option(RAILDYN_REGRESSION_FULL "Register the whole regression suite as the CTest test regression_full" OFF)
 if(RAILDYN_REGRESSION_FULL)
-  add_test(NAME regression_full COMMAND raildyn regress ${PROJECT_SOURCE_DIR}/scenarios/regression -j 2)
+  add_test(NAME regression_full COMMAND raildyn regress ${PROJECT_SOURCE_DIR}/scenarios/data/regression -j 2)
   set_tests_properties(regression_full PROPERTIES LABELS regression_full TIMEOUT 1200)
 endif()

@@ -11,7 +11,7 @@
 
 namespace raildyn::test {
 
-inline const std::string kShippedDampers = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/dampers/";
+inline const std::string kShippedDampers = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/dampers/";
 
 /// A damper_rig scenario: damper `d` = paper_d04 at ±5 mm, 0.5 Hz; `extra` is appended at the root.
 inline std::filesystem::path write_small_rig(const std::filesystem::path& file, const std::string& extra = "") {

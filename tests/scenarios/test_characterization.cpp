@@ -33,7 +33,7 @@ d::MaxwellDamperParams load_text(input::Reader r) {
 }
 
 d::MaxwellDamperParams shipped(const std::string& name) {
-  return load_text(input::Reader::open(std::filesystem::path(RAILDYN_SOURCE_DIR) / "scenarios" / "dampers" / name));
+  return load_text(input::Reader::open(std::filesystem::path(RAILDYN_SOURCE_DIR) / "scenarios" / "data" / "dampers" / name));
 }
 
 rig::RigSolverSettings tight() {
@@ -104,7 +104,7 @@ TEST(Characterization, FitRecoversMaxwellTypical) {
 }
 
 TEST(CharacterizationLoader, ReadsThePlanAndRejectsBadValuesWithTheirLine) {
-  const std::string damper = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/dampers/paper_d04.yaml";
+  const std::string damper = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/dampers/paper_d04.yaml";
   auto root = input::Reader::parse("dampers: {d04: " + damper + "}\ncharacteristic:\n  amplitudes: [5 mm]\n"
                                    "  peak_velocities: [16 mm/s, 0.1 m/s]\ndynamic:\n  frequencies: [2 Hz]\n"
                                    "run: {settling_time: 2 s}\nfit: {enabled: false}\n",

@@ -36,7 +36,7 @@ class Cli : public ::testing::Test {
   fs::path write_scenario(const std::string& damper_file, const std::string& extra = "") {
     const fs::path file = dir_ / "small.yaml";
     std::ofstream(file) << "kind: damper_rig\n"
-                        << "dampers:\n  d: " << RAILDYN_SOURCE_DIR << "/scenarios/dampers/" << damper_file << "\n"
+                        << "dampers:\n  d: " << RAILDYN_SOURCE_DIR << "/scenarios/data/dampers/" << damper_file << "\n"
                         << "motion:\n  type: sine\n  cases:\n    - {amplitudes: [5 mm], frequencies: [0.5 Hz]}\n"
                         << "  cycles: 2\n  samples_per_cycle: 100\n"
                         << extra;
@@ -129,7 +129,7 @@ TEST_F(Cli, SolverFailureExitsWithThreeAndKeepsTheData) {
 }
 
 TEST_F(Cli, CheckPrintsWhatWouldRun) {
-  const auto o = run_cli(std::string("check ") + RAILDYN_SOURCE_DIR + "/scenarios/rig/paper_matrix.yaml", dir_);
+  const auto o = run_cli(std::string("check ") + RAILDYN_SOURCE_DIR + "/scenarios/data/rig/paper_matrix.yaml", dir_);
   EXPECT_EQ(o.exit_code, 0) << o.err;
   EXPECT_NE(o.out.find("valid damper_rig scenario"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("18 case(s)"), std::string::npos) << o.out;
@@ -141,7 +141,7 @@ TEST_F(Cli, CheckPrintsWhatWouldRun) {
 TEST_F(Cli, FitWritesAnElementThatLoadsBack) {
   const fs::path out = dir_ / "fit.h5";
   const fs::path fitted = dir_ / "fitted.yaml";
-  const auto o = run_cli(std::string("fit ") + RAILDYN_SOURCE_DIR + "/scenarios/rig/characterize_maxwell_equivalent.yaml -o " +
+  const auto o = run_cli(std::string("fit ") + RAILDYN_SOURCE_DIR + "/scenarios/data/rig/characterize_maxwell_equivalent.yaml -o " +
                              out.string() + " --fit-output " + fitted.string() + " --json",
                          dir_);
   ASSERT_EQ(o.exit_code, 0) << o.err;
@@ -162,7 +162,7 @@ TEST_F(Cli, FitWritesAnElementThatLoadsBack) {
 }
 
 TEST_F(Cli, FitRefusesARigScenario) {
-  const auto o = run_cli(std::string("fit ") + RAILDYN_SOURCE_DIR + "/scenarios/rig/paper_d04.yaml", dir_);
+  const auto o = run_cli(std::string("fit ") + RAILDYN_SOURCE_DIR + "/scenarios/data/rig/paper_d04.yaml", dir_);
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.err.find("damper_characterization"), std::string::npos) << o.err;
 }
@@ -172,7 +172,7 @@ TEST_F(Cli, FitRefusesARigScenario) {
 // 0.6 mm shows obvious fluid shortage, a Maxwell element has none).
 TEST_F(Cli, ComparisonRunsWritesAndPlots) {
   const fs::path scenario = dir_ / "compare.yaml";
-  const std::string dampers = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/dampers/";
+  const std::string dampers = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/dampers/";
   std::ofstream(scenario) << "kind: damper_comparison\n"
                           << "dampers: {d06: " << dampers << "paper_d06.yaml, again: " << dampers << "paper_d06.yaml, "
                           << "maxwell: " << dampers << "paper_d06_maxwell_fitted.yaml}\n"

@@ -19,7 +19,7 @@
 
 #include "tests/scenarios/cli_harness.hpp"
 
-#include "scenarios/kinds/contact/contact_loader.hpp"
+#include "scenarios/input/wheelrail_reader.hpp"
 
 namespace raildyn {
 namespace {
@@ -85,7 +85,7 @@ class CliContactTrack : public ::testing::Test {
 TEST_F(CliContactTrack, ShippedContactSetupsWriteTheTablesWithUnits) {
   for (const std::string name : {"s1002_60e1_1in40", "hs_emu", "conical_0.15"}) {
     const fs::path out = dir_ / (name + ".h5");
-    const auto o = run_cli("contact " + source("scenarios/contact/" + name + ".yaml") + " -o " + out.string() + " --json", dir_);
+    const auto o = run_cli("contact " + source("scenarios/data/contact/" + name + ".yaml") + " -o " + out.string() + " --json", dir_);
     ASSERT_EQ(o.exit_code, 0) << name << o.err;
     const auto json = nlohmann::json::parse(o.out);  // stdout is one JSON object and nothing else
     EXPECT_EQ(json["kind"], "contact");
@@ -122,7 +122,7 @@ TEST_F(CliContactTrack, ShippedContactSetupsWriteTheTablesWithUnits) {
 
 TEST_F(CliContactTrack, GaugeDeviationTableIsWrittenWhenAsked) {
   const fs::path out = dir_ / "out.h5";
-  const auto o = run_cli("contact " + source("scenarios/contact/s1002_60e1_1in40.yaml") + " -o " + out.string() + " --json",
+  const auto o = run_cli("contact " + source("scenarios/data/contact/s1002_60e1_1in40.yaml") + " -o " + out.string() + " --json",
                          dir_);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const auto json = nlohmann::json::parse(o.out);
@@ -147,7 +147,7 @@ TEST_F(CliContactTrack, GaugeDeviationTableIsWrittenWhenAsked) {
 // Spec §3: a cone with roll_in_rolling_radius off has tan γe = λ (1e-6), both annexes;
 // with roll the value rises to 1.09–1.17 λ, so the flag reaches the model.
 TEST_F(CliContactTrack, ConicalSetupGivesItsSlope) {
-  const std::string setup = source("scenarios/contact/conical_0.15.yaml");
+  const std::string setup = source("scenarios/data/contact/conical_0.15.yaml");
   for (const std::string method : {"annex_b", "annex_c"}) {
     const fs::path out = dir_ / (method + ".h5");
     const auto o = run_cli("contact " + setup + " -o " + out.string() + " --json --set conicity.method=" + method, dir_);
@@ -169,7 +169,7 @@ TEST_F(CliContactTrack, ConicalSetupGivesItsSlope) {
 }
 
 TEST_F(CliContactTrack, AnnexChoiceReachesTheLibrary) {
-  const std::string setup = source("scenarios/contact/hs_emu.yaml") + " --set gauge_deviations.count=2";
+  const std::string setup = source("scenarios/data/contact/hs_emu.yaml") + " --set gauge_deviations.count=2";
   const auto b = run_cli("contact " + setup + " -o " + (dir_ / "b.h5").string() + " --json", dir_);
   const auto c = run_cli("contact " + setup + " -o " + (dir_ / "c.h5").string() + " --json --set conicity.method=annex_c", dir_);
   ASSERT_EQ(b.exit_code, 0) << b.err;
@@ -180,7 +180,7 @@ TEST_F(CliContactTrack, AnnexChoiceReachesTheLibrary) {
 }
 
 TEST_F(CliContactTrack, HumanSummaryListsTheConicities) {
-  const auto o = run_cli("contact " + source("scenarios/contact/conical_0.15.yaml") + " -o " + (dir_ / "o.h5").string(), dir_);
+  const auto o = run_cli("contact " + source("scenarios/data/contact/conical_0.15.yaml") + " -o " + (dir_ / "o.h5").string(), dir_);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_NE(o.out.find("Annex B"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("0.1500  0.1500  0.1500  0.1500  0.1500  0.1500"), std::string::npos) << o.out;
@@ -243,7 +243,7 @@ TEST_F(CliContactTrack, NoContactIsAComputationFailure) {
 TEST_F(CliContactTrack, ShippedTrackSetupsWriteChannelsLayoutAndPsd) {
   for (const std::string name : {"erri_low_300kmh", "curve_r3000_fra5", "chinese_ballastless"}) {
     const fs::path out = dir_ / (name + ".h5");
-    const auto o = run_cli("track " + source("scenarios/track/" + name + ".yaml") + " -o " + out.string() + " --json", dir_);
+    const auto o = run_cli("track " + source("scenarios/data/track/" + name + ".yaml") + " -o " + out.string() + " --json", dir_);
     ASSERT_EQ(o.exit_code, 0) << name << o.err;
     const auto json = nlohmann::json::parse(o.out);
     EXPECT_EQ(json["kind"], "track");
@@ -276,7 +276,7 @@ TEST_F(CliContactTrack, ShippedTrackSetupsWriteChannelsLayoutAndPsd) {
 
 // Deterministic amplitudes: σ within 1 % of the PSD integral over the band, band means within 2 %.
 TEST_F(CliContactTrack, ErriLowSigmaMatchesTheSpectrum) {
-  const auto o = run_cli("track " + source("scenarios/track/erri_low_300kmh.yaml") + " -o " + (dir_ / "t.h5").string() +
+  const auto o = run_cli("track " + source("scenarios/data/track/erri_low_300kmh.yaml") + " -o " + (dir_ / "t.h5").string() +
                              " --json",
                          dir_);
   ASSERT_EQ(o.exit_code, 0) << o.err;
@@ -288,7 +288,7 @@ TEST_F(CliContactTrack, ErriLowSigmaMatchesTheSpectrum) {
     EXPECT_LT(std::abs(ch["worst_band"]["relative_error"].get<double>()), 0.02) << c;
   }
   // The same seed gives the same track; another seed another one.
-  const auto again = run_cli("track " + source("scenarios/track/erri_low_300kmh.yaml") + " -o " +
+  const auto again = run_cli("track " + source("scenarios/data/track/erri_low_300kmh.yaml") + " -o " +
                                  (dir_ / "u.h5").string() + " --json --set irregularities.seed=2",
                              dir_);
   ASSERT_EQ(again.exit_code, 0) << again.err;
@@ -296,7 +296,7 @@ TEST_F(CliContactTrack, ErriLowSigmaMatchesTheSpectrum) {
 }
 
 TEST_F(CliContactTrack, ChineseSpectrumBeyondItsValidityWarns) {
-  const auto o = run_cli("track " + source("scenarios/track/chinese_ballastless.yaml") + " -o " + (dir_ / "t.h5").string(),
+  const auto o = run_cli("track " + source("scenarios/data/track/chinese_ballastless.yaml") + " -o " + (dir_ / "t.h5").string(),
                          dir_);
   EXPECT_EQ(o.exit_code, 0) << o.err;
   EXPECT_NE(o.err.find("warning: "), std::string::npos) << o.err;
@@ -337,9 +337,9 @@ TEST_F(CliContactTrack, CsvWithoutUnitsIsBadInput) {
 // nor a 2-D table whose deviations the channel exceeds.
 TEST_F(CliContactTrack, AGaugeChannelWithATableThatCannotUseItIsBadInput) {
   const std::string base = "kind: track\nirregularities:\n  psd: erri_low\n  length: 500 m\ncontact_table: ";
-  const auto one_d = write("one_d.yaml", base + source("scenarios/contact/conical_0.15.yaml") + "\n");
+  const auto one_d = write("one_d.yaml", base + source("scenarios/data/contact/conical_0.15.yaml") + "\n");
   expect_bad_input("track " + one_d.string(), dir_ / "t.h5", {"one_d.yaml:5:", "contact_table", "1-D"});
-  const auto narrow = write("narrow.yaml", base + source("scenarios/contact/s1002_60e1_1in40.yaml") + "\n");
+  const auto narrow = write("narrow.yaml", base + source("scenarios/data/contact/s1002_60e1_1in40.yaml") + "\n");
   expect_bad_input("track " + narrow.string() + " --set contact_table.gauge_deviations.first=-0.1mm --set "
                                                 "contact_table.gauge_deviations.last=0.1mm",
                    dir_ / "t.h5", {"narrow.yaml:5:", "beyond the table's gauge deviations"});
@@ -358,12 +358,12 @@ TEST_F(CliContactTrack, BadLayoutAndSpectrumAreBadInput) {
 
 TEST_F(CliContactTrack, PlotDrawsContactAndTrackFigures) {
   const fs::path c = dir_ / "c.h5", t = dir_ / "t.h5";
-  ASSERT_EQ(run_cli("contact " + source("scenarios/contact/s1002_60e1_1in40.yaml") + " -o " + c.string() +
+  ASSERT_EQ(run_cli("contact " + source("scenarios/data/contact/s1002_60e1_1in40.yaml") + " -o " + c.string() +
                         " --set gauge_deviations.count=3",
                     dir_)
                 .exit_code,
             0);
-  ASSERT_EQ(run_cli("track " + source("scenarios/track/curve_r3000_fra5.yaml") + " -o " + t.string(), dir_).exit_code, 0);
+  ASSERT_EQ(run_cli("track " + source("scenarios/data/track/curve_r3000_fra5.yaml") + " -o " + t.string(), dir_).exit_code, 0);
   EXPECT_EQ(run_cli("plot " + c.string() + " -o " + (dir_ / "pc").string(), dir_).exit_code, 0);
   EXPECT_EQ(run_cli("plot " + t.string() + " -o " + (dir_ / "pt").string(), dir_).exit_code, 0);
   for (const std::string png : {"contact_functions.png", "contact_points.png", "contact_gauge.png"})
@@ -373,7 +373,7 @@ TEST_F(CliContactTrack, PlotDrawsContactAndTrackFigures) {
 }
 
 TEST(ContactLoader, InclinationAsRatioOrSlope) {
-  using raildyn::contact::parse_slope;
+  using raildyn::input::parse_slope;
   EXPECT_DOUBLE_EQ(*parse_slope("1/40"), 0.025);
   EXPECT_DOUBLE_EQ(*parse_slope("1:20"), 0.05);
   EXPECT_DOUBLE_EQ(*parse_slope(" 1 / 30 "), 1.0 / 30.0);

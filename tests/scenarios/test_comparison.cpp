@@ -1,6 +1,6 @@
 // The damper_comparison kind: its metrics on cases with known answers, its
 // loader's errors, and the headline findings of the shipped
-// scenarios/rig/maxwell_vs_hydraulic.yaml on a regression subset of its cases.
+// scenarios/data/rig/maxwell_vs_hydraulic.yaml on a regression subset of its cases.
 
 #include "scenarios/kinds/damper_comparison/comparison_loader.hpp"
 #include "scenarios/kinds/damper_comparison/comparison_metrics.hpp"
@@ -15,13 +15,13 @@
 #include <stdexcept>
 #include <string>
 
-#include "scenarios/io/result_file.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/results/result_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 
 namespace raildyn::comparison {
 namespace {
 
-const std::string kDampers = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/dampers/";
+const std::string kDampers = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/dampers/";
 
 // A case sampled at 401 points over one period 1 s, F = amplitude sin(2πt), with the
 // summary fields the metrics read filled in by hand.
@@ -149,7 +149,7 @@ const CaseComparison& row(const ComparisonResult& r, const std::string& candidat
 TEST(Comparison, ShippedMaxwellVsHydraulicFindings) {
   // The whole shipped scenario (about 3 s): the measured values quoted in the comments
   // are this run's (rtol 1e-6); each bound is a finding of the comparison.
-  const auto loaded = load_scenario(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/rig/maxwell_vs_hydraulic.yaml", {});
+  const auto loaded = load_scenario(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/rig/maxwell_vs_hydraulic.yaml", {});
   const auto result = run_comparison(std::get<ComparisonScenario>(loaded.scenario));
   ASSERT_FALSE(result.run.failure);
   ASSERT_EQ(result.pairs.size(), 5u);

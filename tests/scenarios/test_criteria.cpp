@@ -144,7 +144,7 @@ TEST(Bandpass, ButterworthMagnitude) {
 // ---- EN 14363 running stability -------------------------------------------------------------
 
 TEST(RunningStability, HsEmuLimits) {
-  // hs_emu (scenarios/vehicles/hs_emu.yaml): carbody 43862.5 kg, per bogie a 2400 kg frame and
+  // hs_emu (scenarios/data/vehicles/hs_emu.yaml): carbody 43862.5 kg, per bogie a 2400 kg frame and
   // two 1850 kg wheelsets, four axles; g = 9.81 m/s² → P0 = 137.49 kN, m+ = 6.1 t.
   const double bogie = 2400.0 + 2.0 * 1850.0;
   const double p0 = (43862.5 + 2.0 * bogie) * 9.81 / 4.0;

@@ -16,7 +16,7 @@
 
 #include "scenarios/kinds/curving/curving_summary.hpp"
 #include "scenarios/kinds/curving/safety_criteria.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 #include "tests/scenarios/cli_harness.hpp"
 
 namespace raildyn {
@@ -25,8 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-const std::string kBalance = RAILDYN_SOURCE_DIR "/scenarios/curving/hs_emu_r7000_balance.yaml";
-const std::string kDeficiency = RAILDYN_SOURCE_DIR "/scenarios/curving/hs_emu_r7000_deficiency_100mm.yaml";
+const std::string kBalance = RAILDYN_SOURCE_DIR "/scenarios/data/curving/hs_emu_r7000_balance.yaml";
+const std::string kDeficiency = RAILDYN_SOURCE_DIR "/scenarios/data/curving/hs_emu_r7000_deficiency_100mm.yaml";
 const std::vector<std::string> kShort{"yaw_damper=maxwell_equivalent", "curve.transition_length=100 m",
                                       "curve.arc_length=250 m", "sample_rate=100 Hz"};
 

@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using damper::HydraulicDamperParams;
 
-const fs::path kDampers = fs::path(RAILDYN_SOURCE_DIR) / "scenarios" / "dampers";
+const fs::path kDampers = fs::path(RAILDYN_SOURCE_DIR) / "scenarios" / "data" / "dampers";
 
 fs::path temp_dir() { return test::temp_dir("raildyn_test_damper_loader"); }
 using test::error_of;

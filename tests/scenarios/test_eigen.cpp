@@ -17,7 +17,7 @@
 #include "scenarios/input/vehicle_loader.hpp"
 #include "scenarios/kinds/eigen/critical_speed.hpp"
 #include "scenarios/kinds/eigen/linearization.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 #include "vehicle/equilibrium.hpp"
 #include "wheelrail/hertz.hpp"
 #include "wheelrail/kalker.hpp"
@@ -61,7 +61,7 @@ vehicle::VehicleParams with_yaw_dampers(vehicle::VehicleParams p, const vehicle:
 
 damper::HydraulicDamperParams production_damper() {
   return std::get<damper::HydraulicDamperParams>(
-      input::load_damper_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/dampers/production.yaml").params);
+      input::load_damper_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/dampers/production.yaml").params);
 }
 
 }  // namespace
@@ -249,7 +249,7 @@ namespace {
 /// tests/vehicle/test_at_rest.cpp BounceAndPitchMatchHandFormulas.
 SpeedAnalysis bounce_and_pitch(const std::string& file, std::vector<input::Override> overrides = {}) {
   vehicle::VehicleParams p =
-      input::load_vehicle_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/vehicles/" + file, std::move(overrides));
+      input::load_vehicle_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/vehicles/" + file, std::move(overrides));
   p.options.fixed_wheelsets = true;
   for (vehicle::BodyParams& b : p.bodies) b.free = {false, false, false, false, false, false};
   p.bodies.at(0).free = {false, false, true, false, true, false};  // the carbody
@@ -305,7 +305,7 @@ TEST(Eigen, ShippedVehiclesAtRestMatchTheHandFormulas) {
 TEST(Eigen, AtRestNeedsFixedWheelsets) {
   const std::filesystem::path file = std::filesystem::temp_directory_path() / "raildyn_eigen_at_rest.yaml";
   auto write = [&](const std::string& wheelsets) {
-    std::ofstream(file) << "kind: eigen\nvehicle: " RAILDYN_SOURCE_DIR "/scenarios/vehicles/manchester_v1.yaml\n"
+    std::ofstream(file) << "kind: eigen\nvehicle: " RAILDYN_SOURCE_DIR "/scenarios/data/vehicles/manchester_v1.yaml\n"
                         << "wheelsets: " << wheelsets << "\nspeeds: [0 km/h]\n";
   };
   write("free");

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/expectations.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/expectations.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 #include "tests/scenarios/cli_harness.hpp"
 #include "tests/scenarios/sweep_test_support.hpp"
 

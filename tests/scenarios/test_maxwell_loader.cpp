@@ -26,7 +26,7 @@ d::MaxwellDamperParams load(Reader r) {
 d::MaxwellDamperParams load_text(const std::string& yaml) { return load(Reader::parse(yaml, "bad.yaml")); }
 
 d::MaxwellDamperParams load_shipped(const std::string& name) {
-  return load(Reader::open(std::filesystem::path(RAILDYN_SOURCE_DIR) / "scenarios" / "dampers" / name));
+  return load(Reader::open(std::filesystem::path(RAILDYN_SOURCE_DIR) / "scenarios" / "data" / "dampers" / name));
 }
 
 std::string error_of(const std::string& yaml) {

@@ -1,5 +1,5 @@
 // The paper's findings (spec damper.md section 7) as numeric assertions on the
-// shipped matrix `scenarios/rig/paper_matrix.yaml` (the pinned section-4
+// shipped matrix `scenarios/data/rig/paper_matrix.yaml` (the pinned section-4
 // matrix on orifice3 = 0.4, 0.5 and 0.6 mm).
 
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "scenarios/kinds/damper_rig/rig_runner.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 
 namespace raildyn::rig {
 namespace {
@@ -16,7 +16,7 @@ namespace {
 class PaperMatrix : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const auto loaded = load_scenario(RAILDYN_SOURCE_DIR "/scenarios/rig/paper_matrix.yaml", {});
+    const auto loaded = load_scenario(RAILDYN_SOURCE_DIR "/scenarios/data/rig/paper_matrix.yaml", {});
     result_ = new RigRunResult(run_rig(std::get<RigScenario>(loaded.scenario)));
   }
   static void TearDownTestSuite() {

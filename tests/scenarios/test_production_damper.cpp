@@ -1,8 +1,8 @@
 // The calibration regression of the `production` hydraulic yaw damper
-// (scenarios/dampers/production.yaml, calibrated by bench/calibrate_production.cpp)
+// (scenarios/data/dampers/production.yaml, calibrated by bench/calibrate_production.cpp)
 // against the vehicle's yaw-damper target (spec vehicle.md section 2, damper.md
 // section 6), and the regeneration of the Maxwell element fitted to it
-// (scenarios/dampers/maxwell_fitted.yaml from scenarios/rig/characterize_production.yaml).
+// (scenarios/data/dampers/maxwell_fitted.yaml from scenarios/data/rig/characterize_production.yaml).
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@
 #include "scenarios/kinds/damper_characterization/characterization_runner.hpp"
 #include "scenarios/kinds/damper_characterization/maxwell_fit.hpp"
 #include "scenarios/kinds/damper_rig/rig_runner.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 
 namespace raildyn {
 namespace {
@@ -27,7 +27,7 @@ const std::filesystem::path kSource = RAILDYN_SOURCE_DIR;
 double target_force(double v) { return v <= 0.016 ? 750e3 * v : 12e3 + 40e3 * (v - 0.016); }
 
 TEST(ProductionDamper, MeetsTheYawDamperTargetInTheFiveMillimetreTest) {
-  const auto loaded = input::load_damper_file(kSource / "scenarios/dampers/production.yaml");
+  const auto loaded = input::load_damper_file(kSource / "scenarios/data/dampers/production.yaml");
   const auto& params = std::get<damper::HydraulicDamperParams>(loaded.params);
   // damper.md section 6: the production set has friction, massless end joints and relief valves on.
   EXPECT_TRUE(params.friction.enabled);
@@ -60,18 +60,18 @@ TEST(ProductionDamper, MeetsTheYawDamperTargetInTheFiveMillimetreTest) {
 }
 
 TEST(ProductionDamper, ShippedMaxwellFitIsRegenerated) {
-  // scenarios/dampers/maxwell_fitted.yaml was written by
-  //   raildyn fit scenarios/rig/characterize_production.yaml --fit-output scenarios/dampers/maxwell_fitted.yaml
+  // scenarios/data/dampers/maxwell_fitted.yaml was written by
+  //   raildyn fit scenarios/data/rig/characterize_production.yaml --fit-output scenarios/data/dampers/maxwell_fitted.yaml
   // Regenerated here from the same scenario; the same code on the same input gives the
   // same numbers up to floating-point reordering across compilers: 1e-6 relative.
-  const auto loaded = load_scenario(kSource / "scenarios/rig/characterize_production.yaml", {});
+  const auto loaded = load_scenario(kSource / "scenarios/data/rig/characterize_production.yaml", {});
   const auto& scenario = std::get<characterization::CharacterizationScenario>(loaded.scenario);
   const auto results = characterization::run_characterization(scenario, rig::make_damper);
   ASSERT_EQ(results.size(), 1u);
   ASSERT_FALSE(results[0].failure);
   const auto fit = characterization::fit_maxwell(results[0]);
 
-  auto reader = input::Reader::open(kSource / "scenarios/dampers/maxwell_fitted.yaml");
+  auto reader = input::Reader::open(kSource / "scenarios/data/dampers/maxwell_fitted.yaml");
   std::string type;
   reader.field("type", type);
   damper::MaxwellDamperParams shipped;

@@ -17,14 +17,14 @@
 
 #include "scenarios/criteria/ride_comfort.hpp"
 #include "scenarios/kinds/ride/ride_summary.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 #include "tests/scenarios/cli_harness.hpp"
 
 namespace raildyn {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kShort = RAILDYN_SOURCE_DIR "/scenarios/ride/hs_emu_erri_low_short.yaml";
+const std::string kShort = RAILDYN_SOURCE_DIR "/scenarios/data/ride/hs_emu_erri_low_short.yaml";
 
 std::vector<double> dataset(hid_t file, const std::string& path) {
   const hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT);

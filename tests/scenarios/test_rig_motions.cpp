@@ -11,7 +11,7 @@
 #include "damper/hydraulic_damper.hpp"
 #include "scenarios/kinds/damper_rig/rig_runner.hpp"
 #include "scenarios/kinds/damper_rig/rig_simulation.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 
 namespace raildyn::rig {
 namespace {
@@ -98,7 +98,7 @@ TEST(RigMotions, DisplacementFileRunsLikeTheSine) {
     for (int k = 0; k <= 8000; ++k) csv << 0.001 * k << ", " << 1e3 * X * std::sin(w * 0.001 * k) << "\n";
   }
   std::ofstream(dir / "scenario.yaml") << "kind: damper_rig\n"
-                                       << "dampers: {d: " << RAILDYN_SOURCE_DIR << "/scenarios/dampers/paper_d04.yaml}\n"
+                                       << "dampers: {d: " << RAILDYN_SOURCE_DIR << "/scenarios/data/dampers/paper_d04.yaml}\n"
                                        << "motion: {type: file, file: sine.csv, sample_rate: 400 Hz}\n"
                                        << "solver: {rtol: 1e-7}\n";
   const auto loaded = load_scenario(dir / "scenario.yaml", {});

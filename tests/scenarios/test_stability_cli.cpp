@@ -15,9 +15,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "scenarios/kinds/comparison/hunting_comparison_report.hpp"
+#include "scenarios/kinds/hunting_comparison/hunting_comparison_report.hpp"
 #include "scenarios/kinds/stability/stability_report.hpp"
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 #include "tests/scenarios/cli_harness.hpp"
 
 namespace raildyn {
@@ -58,7 +58,7 @@ std::vector<std::string> sorted(std::vector<std::string> v) {
 // the bifurcation diagram (a few simulated seconds).
 const char* kStability =
     "kind: stability\n"
-    "vehicle: " RAILDYN_SOURCE_DIR "/scenarios/vehicles/hs_emu.yaml\n"
+    "vehicle: " RAILDYN_SOURCE_DIR "/scenarios/data/vehicles/hs_emu.yaml\n"
     "vehicle_overrides: {wheel_rail.back_to_back: 1360 mm}\n"
     "yaw_damper: maxwell_fitted\n"
     "ramp: {initial_speed: 450 km/h, final_speed: 420 km/h, deceleration: 5 m/s^2, settling_time: 0.3 s}\n"
@@ -89,7 +89,7 @@ TEST_F(HuntingCli, ComparisonRunsAndItsSummaryHasExactlyTheKeys) {
   const fs::path file =
       yaml("cmp.yaml",
            "kind: comparison\n"
-           "vehicle: " RAILDYN_SOURCE_DIR "/scenarios/vehicles/hs_emu.yaml\n"
+           "vehicle: " RAILDYN_SOURCE_DIR "/scenarios/data/vehicles/hs_emu.yaml\n"
            "vehicle_overrides: {wheel_rail.back_to_back: 1360 mm}\n"
            "variants: maxwell_equivalent maxwell_fitted\n"
            "ramp: {initial_speed: 450 km/h, final_speed: 420 km/h, deceleration: 5 m/s^2, settling_time: 0.3 s}\n"

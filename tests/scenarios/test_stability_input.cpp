@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "scenarios/scenario_file.hpp"
+#include "scenarios/registry/scenario_file.hpp"
 #include "tests/scenarios/input_test_support.hpp"
 
 namespace raildyn {
@@ -14,7 +14,7 @@ using test::error_of;
 using test::temp_dir;
 using test::write;
 
-const std::string kVehicle = "vehicle: " RAILDYN_SOURCE_DIR "/scenarios/vehicles/hs_emu.yaml\n";
+const std::string kVehicle = "vehicle: " RAILDYN_SOURCE_DIR "/scenarios/data/vehicles/hs_emu.yaml\n";
 
 std::string load_error(const std::string& name, const std::string& yaml) {
   const auto file = write(temp_dir("stability_input") / name, yaml);

@@ -15,8 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/scenario_file.hpp"
-#include "scenarios/summary_keys.hpp"
+#include "scenarios/registry/scenario_file.hpp"
+#include "scenarios/registry/summary_keys.hpp"
 #include "tests/scenarios/cli_harness.hpp"
 #include "tests/scenarios/sweep_test_support.hpp"
 

@@ -46,7 +46,7 @@ class TimeDomain : public ::testing::Test {
     // hs_emu (Maxwell yaw dampers) on perfect tangent track at 300 km/h, every
     // wheelset 2 mm off centre at t = 0, 0.5 s at 200 Hz.
     std::ofstream(dir_ / "run.yaml") << "kind: time_domain\n"
-                                        "vehicle: " RAILDYN_SOURCE_DIR "/scenarios/vehicles/hs_emu.yaml\n"
+                                        "vehicle: " RAILDYN_SOURCE_DIR "/scenarios/data/vehicles/hs_emu.yaml\n"
                                         "yaw_damper: maxwell_equivalent\n"
                                         "speed: {initial: 300 km/h}\n"
                                         "duration: 0.5 s\n"

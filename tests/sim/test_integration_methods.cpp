@@ -15,7 +15,7 @@ using namespace raildyn;
 namespace {
 
 /// x'' + 2 ζ ω x' + ω² x = 0 as y = (x, x'): 5 Hz, ζ = 0.05.
-class Oscillator final : public sim::OdeSystem {
+class Oscillator final : public sim::FirstOrderSystem {
  public:
   static constexpr double omega = 2.0 * std::numbers::pi * 5.0, zeta = 0.05;  // [rad/s], [-]
   std::size_t size() const override { return 2; }
@@ -37,7 +37,7 @@ class Oscillator final : public sim::OdeSystem {
 /// optionally declaring x' = v (kinematic_pairs): BDF then solves its Newton systems on
 /// the sparse path, with KLU on the whole matrix or with x eliminated
 /// (reduced_linear_solver.hpp).
-class SparseOscillator final : public sim::OdeSystem {
+class SparseOscillator final : public sim::FirstOrderSystem {
  public:
   SparseOscillator(double zeta, bool kinematic) : zeta_(zeta), kinematic_(kinematic) {}
   std::size_t size() const override { return 2; }
@@ -61,7 +61,7 @@ class SparseOscillator final : public sim::OdeSystem {
 
 /// y' = −λ (y − cos t), λ = 1e4 1/s: after a 0.1 ms transient the solution is
 /// (λ² cos t + λ sin t)/(λ² + 1).
-class Stiff final : public sim::OdeSystem {
+class Stiff final : public sim::FirstOrderSystem {
  public:
   std::size_t size() const override { return 1; }
   sim::RhsStatus rhs(double t, std::span<const double> y, std::span<double> y_dot) const override {

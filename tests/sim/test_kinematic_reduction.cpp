@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "scenarios/input/vehicle_loader.hpp"
-#include "scenarios/kinds/vehicle_run/vehicle_system.hpp"
+#include "scenarios/vehicle_run/vehicle_system.hpp"
 #include "scenarios/sim/grouped_jacobian.hpp"
 #include "scenarios/sim/kinematic_reduction.hpp"
 #include "scenarios/sim/sparsity_pattern.hpp"
@@ -208,7 +208,7 @@ TEST(KinematicReduction, LocalBlocksAndKeptStatesSolveAlike) {
 
 TEST(KinematicReduction, SolvesHsEmusNewtonMatrixOnFewerUnknowns) {
   const vehicle::VehicleModel model(input::load_vehicle_file(
-      std::string(RAILDYN_SOURCE_DIR) + "/scenarios/vehicles/hs_emu.yaml", {{"yaw_damper", "hydraulic"}}));
+      std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/vehicles/hs_emu.yaml", {{"yaw_damper", "hydraulic"}}));
   const vehicle_run::VehicleSystem system(model, {300.0 / 3.6, 0.0, 0.0});
   const std::size_t n = model.size();
   std::vector<double> y = vehicle::static_equilibrium(model, system.op(0.0), model.initial_state()).y;

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "scenarios/input/vehicle_loader.hpp"
-#include "scenarios/kinds/vehicle_run/vehicle_system.hpp"
+#include "scenarios/vehicle_run/vehicle_system.hpp"
 #include "scenarios/sim/grouped_jacobian.hpp"
 #include "scenarios/sim/sparsity_pattern.hpp"
 #include "vehicle/equilibrium.hpp"
@@ -33,7 +33,7 @@ namespace {
 constexpr double kSpeed = 300.0 / 3.6;  // [m/s], the benchmark's speed
 
 vehicle::VehicleParams hs_emu(const std::string& variant) {
-  return input::load_vehicle_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/vehicles/hs_emu.yaml",
+  return input::load_vehicle_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/vehicles/hs_emu.yaml",
                                   {{"yaw_damper", variant}});
 }
 

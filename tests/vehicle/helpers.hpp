@@ -1,5 +1,5 @@
 #pragma once
-// Test helpers: a central-difference Jacobian of the model and an OdeSystem
+// Test helpers: a central-difference Jacobian of the model and an FirstOrderSystem
 // adapter at constant speed (s = V t) for CVODE.
 
 #include <Eigen/Dense>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/sim/ode_system.hpp"
+#include "scenarios/sim/first_order_system.hpp"
 #include "vehicle/vehicle_model.hpp"
 
 namespace raildyn::vehicle::testing {
@@ -35,7 +35,7 @@ inline Eigen::MatrixXd jacobian(const VehicleModel& m, const Operating& op, cons
 }
 
 /// The model at constant speed V on the track from s0: s = s0 + V t.
-class ConstantSpeedSystem final : public sim::OdeSystem {
+class ConstantSpeedSystem final : public sim::FirstOrderSystem {
  public:
   ConstantSpeedSystem(const VehicleModel& m, double speed, double s0 = 0.0)
       : m_(m), v_(speed), s0_(s0), ws_(m.make_workspace()) {}

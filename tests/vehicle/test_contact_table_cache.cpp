@@ -1,10 +1,10 @@
 // Contact tables shared between vehicle models of the same wheel/rail pairing
-// (vehicle/contact_table_cache.hpp): one build per pairing, and any change the
+// (wheelrail/contact_table_cache.hpp): one build per pairing, and any change the
 // tables depend on (a geometry value, a flag, a profile's points) a new build.
 #include <gtest/gtest.h>
 
 #include "tests/vehicle/builders.hpp"
-#include "vehicle/contact_table_cache.hpp"
+#include "wheelrail/contact_table_cache.hpp"
 
 namespace raildyn::vehicle {
 namespace {

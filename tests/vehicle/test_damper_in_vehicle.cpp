@@ -1,6 +1,6 @@
 // The hydraulic yaw damper inside the vehicle gives the same force as on the
 // rig for the same stroke history. The vehicle: one body, free in x only, on a
-// spring to the track and the production damper (scenarios/dampers/production.yaml)
+// spring to the track and the production damper (scenarios/data/dampers/production.yaml)
 // between the track and the body along x, so the stroke is the body's x. The
 // body is so heavy (1e12 kg, k = m ω²) that the damper's force barely moves it:
 // x(t) = X sin ωt to within 2e-9 m (checked). The rig: the same damper
@@ -28,7 +28,7 @@ constexpr double kOmega = 2.0 * std::numbers::pi * 2.0;  // ω [rad/s]: 2 Hz, pe
 constexpr double kMass = 1e12;                          // [kg]
 
 /// The damper alone, stroke X sin ωt.
-class Rig final : public sim::OdeSystem {
+class Rig final : public sim::FirstOrderSystem {
  public:
   explicit Rig(const damper::HydraulicDamper& d) : d_(d) {}
   static damper::StrokeInput stroke(double t) {
@@ -48,7 +48,7 @@ class Rig final : public sim::OdeSystem {
 }  // namespace
 
 TEST(DamperInVehicle, SameForceAsOnTheRigForTheSameStroke) {
-  const auto loaded = input::load_damper_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/dampers/production.yaml");
+  const auto loaded = input::load_damper_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/dampers/production.yaml");
   const auto& hp = std::get<damper::HydraulicDamperParams>(loaded.params);
 
   VehicleParams p;

@@ -91,7 +91,7 @@ TEST(FloorAcceleration, TimeDomainChannelUsesIt) {
   // the last sample the floor-point channels must equal point_acceleration of
   // the recorded carbody channels (same numbers, so to rounding).
   time_domain::TimeDomainScenario s;
-  s.vehicle = input::load_vehicle_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/vehicles/hs_emu.yaml");
+  s.vehicle = input::load_vehicle_file(std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/vehicles/hs_emu.yaml");
   s.speed = {300.0 / 3.6, 0.0, 0.0};
   s.duration = 0.1;
   s.lateral_disturbance = 2e-3;

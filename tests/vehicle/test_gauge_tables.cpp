@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "builders.hpp"
-#include "vehicle/contact_tables.hpp"
+#include "wheelrail/contact_tables.hpp"
 
 using namespace raildyn;
 using namespace raildyn::vehicle;

@@ -1,6 +1,6 @@
 // Static equilibrium with hydraulic yaw dampers (spec vehicle.md section 1:
 // "no drift on a perfect track, keeping each hydraulic damper's fluid mass").
-// The dampers' states are set at rest in closed form (vehicle/damper_rest_state.hpp).
+// The dampers' states are set at rest in closed form (damper/damper_rest_state.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,7 +12,7 @@
 #include "helpers.hpp"
 #include "scenarios/input/vehicle_loader.hpp"
 #include "scenarios/sim/cvode_integrator.hpp"
-#include "vehicle/damper_rest_state.hpp"
+#include "damper/damper_rest_state.hpp"
 #include "vehicle/equilibrium.hpp"
 #include "vehicle/force_elements/yaw_damper.hpp"
 
@@ -22,7 +22,7 @@ using namespace raildyn::vehicle::testing;
 
 namespace {
 
-const std::string kVehicles = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/vehicles/";
+const std::string kVehicles = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/vehicles/";
 
 const damper::HydraulicDamper* hydraulic(const VehicleModel& m, std::size_t e) {
   const auto* yd = dynamic_cast<const YawDamper*>(&m.element(e));

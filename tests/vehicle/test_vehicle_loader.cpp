@@ -20,7 +20,7 @@ using namespace raildyn::vehicle::testing;
 
 namespace {
 
-const std::string kVehicles = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/vehicles/";
+const std::string kVehicles = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/vehicles/";
 
 const ElementParams& element(const VehicleParams& p, const std::string& name) {
   const auto it = std::find_if(p.elements.begin(), p.elements.end(), [&](const auto& e) { return e.name == name; });

@@ -10,7 +10,7 @@
 // sampled in their own frames); gauge_table/gauge_deviation and gauge_table/<k>/ (the
 // same columns per gauge deviation, attribute gauge_deviation [m], plus summary/).
 
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/contact/contact_runner.hpp"
 
 namespace raildyn::contact {

@@ -11,7 +11,7 @@
 #include "scenarios/kinds/curving/safety_criteria.hpp"
 #include "scenarios/kinds/time_domain/time_domain_loader.hpp"
 #include "scenarios/kinds/track/track_loader.hpp"
-#include "scenarios/kinds/vehicle_run/vehicle_input.hpp"
+#include "scenarios/vehicle_run/vehicle_input.hpp"
 
 namespace raildyn::curving {
 

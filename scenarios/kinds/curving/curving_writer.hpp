@@ -11,7 +11,7 @@
 // max_wear_number; per wheelset (`wheelset`) static_axle_load, sum_y_quasi_static,
 // sum_y_steady_state, max_sum_y_2m.
 
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/curving/curving_runner.hpp"
 
 namespace raildyn::curving {

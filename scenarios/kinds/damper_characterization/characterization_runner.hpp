@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "damper/force_element.hpp"
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/damper_characterization/characterization_scenario.hpp"
 #include "scenarios/kinds/damper_rig/rig_runner.hpp"
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/damper_comparison/comparison_metrics.hpp"
 #include "scenarios/kinds/damper_comparison/comparison_scenario.hpp"
 #include "scenarios/kinds/damper_rig/rig_runner.hpp"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "damper/force_element.hpp"
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/damper_rig/rig_scenario.hpp"
 
 namespace raildyn::rig {

@@ -6,7 +6,7 @@ namespace raildyn::rig {
 namespace {
 
 // The damper's states driven by the rig's prescribed stroke.
-class RigSystem final : public sim::OdeSystem {
+class RigSystem final : public sim::FirstOrderSystem {
  public:
   RigSystem(const damper::ForceElement& element, const Motion& motion)
       : element_(element), motion_(motion), info_(element.state_info()) {}

@@ -7,7 +7,7 @@
 #include <fmt/ranges.h>
 
 #include "scenarios/input/vehicle_loader.hpp"
-#include "scenarios/kinds/vehicle_run/vehicle_input.hpp"
+#include "scenarios/vehicle_run/vehicle_input.hpp"
 
 namespace raildyn::eigen {
 

@@ -13,7 +13,7 @@
 //       hunting_mode, hunting_damping_ratio; history/{speed, max_real, frequency};
 //       hunting_shape_real, hunting_shape_imag [-]
 
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/eigen/eigen_runner.hpp"
 
 namespace raildyn::eigen {

@@ -12,7 +12,7 @@
 // without a 300 s zone), zones. /summary/<key>: every summary value (ride_summary.hpp)
 // as a one-element dataset.
 
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/ride/ride_runner.hpp"
 
 namespace raildyn::ride {

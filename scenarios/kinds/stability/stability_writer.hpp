@@ -15,7 +15,7 @@
 
 #include <string>
 
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/stability/stability_runner.hpp"
 
 namespace raildyn::stability {

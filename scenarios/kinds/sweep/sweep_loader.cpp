@@ -8,8 +8,6 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include "scenarios/scenario_file.hpp"
-#include "scenarios/summary_keys.hpp"
 
 namespace raildyn::sweep {
 namespace {
@@ -108,7 +106,7 @@ class CaseErrors {
 
 }  // namespace
 
-SweepScenario load_sweep_scenario(input::Reader& root, const fs::path& file) {
+SweepScenario load_sweep_scenario(input::Reader& root, const fs::path& file, const BaseLoader& load_base) {
   SweepScenario s;
   std::string description, base;
   root.optional("description", description);
@@ -150,10 +148,10 @@ SweepScenario load_sweep_scenario(input::Reader& root, const fs::path& file) {
       sc.overrides.push_back({s.parameters[i].key, s.parameters[i].values[sc.value_index[i]].text});
     sc.overrides.push_back({"expect", "[]"});
     try {
-      const LoadedScenario loaded = load_scenario(s.base, sc.overrides);
-      sc.resolved_input = loaded.resolved_yaml;
-      sc.kind = scenario_kind_name(loaded.kind);
-      sc.summary_keys = summary_keys(loaded);  // empty for a kind without a summary: the table has the values only
+      BaseCase loaded = load_base(s.base, sc.overrides);
+      sc.resolved_input = std::move(loaded.resolved_input);
+      sc.kind = std::move(loaded.kind);
+      sc.summary_keys = std::move(loaded.summary_keys);  // empty for a kind without a summary: the table has the values only
     } catch (const input::InputError& e) {
       for (const auto& d : e.diagnostics()) errors.add(sc, d);
     }

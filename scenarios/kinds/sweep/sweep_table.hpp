@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/sweep/sweep_scenario.hpp"
 
 namespace raildyn::sweep {

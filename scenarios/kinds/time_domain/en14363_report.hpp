@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/time_domain/en14363_evaluation.hpp"
 
 namespace raildyn::time_domain {

@@ -7,7 +7,7 @@
 
 #include "scenarios/input/vehicle_loader.hpp"
 #include "scenarios/kinds/track/track_loader.hpp"
-#include "scenarios/kinds/vehicle_run/vehicle_input.hpp"
+#include "scenarios/vehicle_run/vehicle_input.hpp"
 
 namespace raildyn::time_domain {
 

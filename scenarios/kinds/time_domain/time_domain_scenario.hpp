@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/kinds/vehicle_run/vehicle_system.hpp"
+#include "scenarios/vehicle_run/vehicle_system.hpp"
 #include "scenarios/sim/cvode_integrator.hpp"
 #include "track/irregularity.hpp"
 #include "track/layout.hpp"

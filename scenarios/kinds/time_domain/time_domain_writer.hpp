@@ -8,7 +8,7 @@
 // `units`; /solver attributes: steps, rhs_evaluations, jacobian_evaluations,
 // wall_time [s], equilibrium_iterations.
 
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/time_domain/time_domain_runner.hpp"
 
 namespace raildyn::time_domain {

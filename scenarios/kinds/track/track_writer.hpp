@@ -7,7 +7,7 @@
 // centre, hi, lines, estimate, target, relative_error (attributes sigma, sigma_target).
 // Attributes: source, psd, seed, amplitudes, lambda_min, lambda_max, spacing, period.
 
-#include "scenarios/io/result_file.hpp"
+#include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/track/track_runner.hpp"
 
 namespace raildyn::track_setup {

@@ -1,0 +1,5 @@
+# Kind damper_characterization: EN 13802-style F-v and k'(f), c'(f) tests, and the Maxwell fit.
+raildyn_module(raildyn_kind_damper_characterization
+  SOURCES characterization_runner.cpp maxwell_fit.cpp characterization_loader.cpp characterization_report.cpp
+  DEPENDS raildyn_damper raildyn_input raildyn_results raildyn_kind_damper_rig
+  PUBLIC_LIBS fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,0 +1,107 @@
+#include "scenarios/kinds/hunting_comparison/hunting_comparison_loader.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "scenarios/input/vehicle_loader.hpp"
+#include "scenarios/kinds/stability/study_input.hpp"
+#include "scenarios/vehicle_run/vehicle_input.hpp"
+
+namespace raildyn::hunting_comparison {
+
+namespace {
+
+using input::Check;
+using input::Kind;
+
+std::optional<LinearSettings> read_linear(input::Reader& root) {
+  if (!root.has("linear")) return std::nullopt;
+  input::Reader r = root.child("linear");
+  LinearSettings s;
+  r.choice("yaw_damper_linearization", s.linearization.yaw_dampers,
+           std::array{input::Choice<eigen::YawDamperLinearization>{"equivalent",
+                                                                    eigen::YawDamperLinearization::equivalent},
+                      input::Choice<eigen::YawDamperLinearization>{"zero_amplitude",
+                                                                    eigen::YawDamperLinearization::zero_amplitude}});
+  r.optional("equivalent_amplitude", s.linearization.amplitude, Kind::length, Check::positive());
+  eigen::CriticalSpeedSettings& c = s.critical_speed;
+  r.field("speed_min", c.speed_min, Kind::velocity, Check::at_least(vehicle::kMinRollingSpeed));
+  r.field("speed_max", c.speed_max, Kind::velocity, Check::positive());
+  r.optional("scan_step", c.scan_step, Kind::velocity, Check::positive());
+  r.optional("tolerance", c.tolerance, Kind::velocity, Check::positive());
+  if (!(c.speed_max > c.speed_min)) r.error("speed_max", "expected > speed_min");
+  return s;
+}
+
+}  // namespace
+
+HuntingComparisonScenario load_hunting_comparison_scenario(input::Reader& root, const std::filesystem::path& file,
+                                                           const std::vector<input::Override>& overrides) {
+  HuntingComparisonScenario s;
+  root.optional("description", s.description);
+  input::Reader vr = root.component("vehicle");
+  vehicle::VehicleParams first;
+  input::read_vehicle(vr, first);
+  s.vehicle_name = first.name;
+  const std::vector<input::Override> vehicle_overrides = stability::read_vehicle_overrides(root);
+
+  // `added_variants: {name: damper file}`: yaw dampers beyond the vehicle's own
+  // variants (e.g. the literature Maxwell), paths relative to this file.
+  std::vector<std::pair<std::string, std::string>> added;
+  if (root.has("added_variants")) {
+    input::Reader a = root.child("added_variants");
+    for (const std::string& name : a.keys()) {
+      std::string path;
+      a.field(name, path);
+      added.emplace_back(name, std::filesystem::absolute(a.resolve_path(path)).string());
+    }
+  }
+  std::vector<std::string> known = vehicle_run::variant_names(vr);
+  for (const auto& [name, path] : added) known.push_back(name);
+
+  if (!root.has("variants")) root.error("variants", "missing: expected variant names, e.g. 'hydraulic maxwell_fitted'");
+  std::string text;
+  root.optional("variants", text);
+  for (const std::string& v : vehicle_run::split_names(text)) {
+    if (std::find(known.begin(), known.end(), v) == known.end()) {
+      root.error("variants", fmt::format("unknown variant '{}': expected one of {} (the vehicle's yaw_damper_variants "
+                                         "and added_variants)",
+                                         v, fmt::join(known, ", ")));
+      continue;
+    }
+    std::vector<input::Override> with = vehicle_overrides;
+    for (const auto& [name, path] : added)
+      if (name == v) with.push_back({"vehicle.yaw_damper_variants." + name, path});
+    if (auto p = stability::read_study_vehicle(root, file, overrides, with, v, "variants"))
+      s.variants.push_back({v, std::move(*p)});
+  }
+  if (!text.empty() && vehicle_run::split_names(text).empty()) root.error("variants", "expected variant names");
+
+  s.linear = read_linear(root);
+  const vehicle::VehicleParams& reference = s.variants.empty() ? first : s.variants.front().vehicle;
+  s.study.ramp = stability::read_ramp(root, reference);
+  s.study.bifurcation = stability::read_bifurcation(root, reference);
+  s.study.run = stability::read_run_settings(root);
+  if (root.has("history_speed")) {
+    double v = 0.0;
+    root.field("history_speed", v, Kind::velocity, Check::positive());
+    const bool listed = s.study.bifurcation &&
+                        std::any_of(s.study.bifurcation->speeds.begin(), s.study.bifurcation->speeds.end(),
+                                    [v](double b) { return std::abs(b - v) < 1e-9; });
+    if (!listed)
+      root.error("history_speed", fmt::format("{} is not one of bifurcation.speeds: the time histories are those "
+                                              "of a bifurcation run",
+                                              input::format_quantity(v, Kind::velocity)));
+    else
+      s.history_speed = v;
+  }
+  if (!s.study.ramp && !s.study.bifurcation && !s.linear)
+    root.error("ramp", "give `ramp:`, `bifurcation:` or `linear:`: nothing to compare");
+  return s;
+}
+
+}  // namespace raildyn::hunting_comparison

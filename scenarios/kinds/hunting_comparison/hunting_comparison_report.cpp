@@ -1,0 +1,137 @@
+#include "scenarios/kinds/hunting_comparison/hunting_comparison_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "scenarios/kinds/stability/stability_report.hpp"
+
+namespace raildyn::hunting_comparison {
+
+namespace {
+
+const stability::BifurcationPoint* history_point(const HuntingComparisonScenario& sc, const VariantResult& v) {
+  if (!sc.history_speed || !v.study.bifurcation) return nullptr;
+  for (const stability::BifurcationPoint& p : v.study.bifurcation->large)
+    if (std::abs(p.speed - *sc.history_speed) < 1e-9) return &p;
+  return nullptr;
+}
+
+/// The smallest EN 14363 margin of the ramp run over the wheelsets: ΣY [N] and bogie acceleration [m/s²].
+std::pair<double, double> min_margins(const VariantResult& v) {
+  double sy = std::numeric_limits<double>::quiet_NaN(), acc = sy;
+  if (!v.study.ramp || !v.study.ramp->en14363) return {sy, acc};
+  for (const time_domain::WheelsetStability& w : v.study.ramp->en14363->wheelsets) {
+    sy = std::isnan(sy) ? w.sum_y.margin : std::min(sy, w.sum_y.margin);
+    if (w.acceleration) acc = std::isnan(acc) ? w.acceleration->margin : std::min(acc, w.acceleration->margin);
+  }
+  return {sy, acc};
+}
+
+std::string cell(double value, int width, int precision) {
+  if (std::isnan(value)) return fmt::format("{:>{}}", "-", width);
+  return fmt::format("{:>{}.{}f}", value, width, precision);
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+std::string format_hunting_comparison(const HuntingComparisonScenario& sc, const HuntingComparisonResult& result) {
+  std::string out;
+  if (sc.study.ramp)
+    out += fmt::format("ramp {:.0f} -> {:.0f} km/h at {:g} m/s^2, disturbance {:g} mm, threshold {:g} mm rms\n",
+                       sc.study.ramp->initial_speed * 3.6, sc.study.ramp->final_speed * 3.6,
+                       sc.study.ramp->deceleration, sc.study.ramp->lateral_disturbance * 1e3,
+                       sc.study.ramp->threshold * 1e3);
+  out += fmt::format("{:<20} {:>9} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", "variant", "V_nl",
+                     "V_lin", "f_nl", "f_lin", "A_lc", "F_peak", "F_rms", "stroke", "dSumY", "dy''");
+  out += fmt::format("{:<20} {:>9} {:>9} {:>8} {:>8} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}\n", "", "[km/h]", "[km/h]",
+                     "[Hz]", "[Hz]", "[mm]", "[kN]", "[kN]", "[mm]", "[kN]", "[m/s^2]");
+  for (const VariantResult& v : result.variants) {
+    const stability::RampDetection* d = v.study.ramp ? &v.study.ramp->detection : nullptr;
+    const stability::BifurcationPoint* p = history_point(sc, v);
+    const auto [sy, acc] = min_margins(v);
+    out += fmt::format("{:<20} {} {} {} {} {} {} {} {} {} {}\n", v.name,
+                       cell(d && d->speed ? *d->speed * 3.6 : kNaN, 9, 1),
+                       cell(v.linear && v.linear->critical_speed ? *v.linear->critical_speed * 3.6 : kNaN, 9, 1),
+                       cell(d && d->speed ? d->hunting_frequency : kNaN, 8, 2),
+                       cell(v.linear && v.linear->hunting_frequency > 0 ? v.linear->hunting_frequency : kNaN, 8, 2),
+                       cell(p ? p->max_amplitude * 1e3 : kNaN, 9, 3), cell(p ? p->damper_force_peak * 1e-3 : kNaN, 8, 2),
+                       cell(p ? p->damper_force_rms * 1e-3 : kNaN, 8, 2),
+                       cell(p ? p->damper_stroke_peak * 1e3 : kNaN, 8, 2), cell(sy * 1e-3, 9, 2), cell(acc, 9, 3));
+  }
+  out += fmt::format("V_nl ramp method (nonlinear, primary), V_lin eigenvalues{}; A_lc, F, stroke: the large-"
+                     "disturbance run at {}; dSumY, dy'': smallest EN 14363 margin of the ramp run (< 0 fails)\n",
+                     sc.linear ? " (" + std::string(sc.linear->linearization.yaw_dampers ==
+                                                            eigen::YawDamperLinearization::equivalent
+                                                        ? fmt::format("equivalent dampers at {:g} mm",
+                                                                      sc.linear->linearization.amplitude * 1e3)
+                                                        : "zero amplitude") +
+                                     ")"
+                               : "",
+                     sc.history_speed ? fmt::format("{:.0f} km/h", *sc.history_speed * 3.6) : "no speed (none asked)");
+  for (const VariantResult& v : result.variants) {
+    out += "variant " + v.name + "\n";
+    if (v.linear && !v.linear->note.empty()) out += "  linear critical speed: " + v.linear->note + "\n";
+    out += stability::format_study(sc.study, v.study, "  ");
+    if (v.study.failure)
+      out += fmt::format("  FAILED in {}: {}\n", v.study.failure->run, v.study.failure->reason);
+  }
+  return out;
+}
+
+std::vector<std::string> summary_keys(const HuntingComparisonScenario& sc) {
+  std::vector<std::string> keys;
+  for (const Variant& v : sc.variants) {
+    const std::string p = v.name + ".";
+    for (std::string& k : stability::study_summary_keys(sc.study, v.vehicle, p)) keys.push_back(std::move(k));
+    if (sc.linear) {
+      keys.push_back(p + "linear_critical_speed");
+      keys.push_back(p + "linear_hunting_frequency");
+    }
+    if (sc.history_speed)
+      for (const char* k : {"limit_cycle_amplitude", "yaw_damper_force_peak", "yaw_damper_force_rms",
+                            "yaw_damper_stroke_peak"})
+        keys.push_back(p + k);
+  }
+  return keys;
+}
+
+nlohmann::json hunting_comparison_json(const HuntingComparisonScenario& sc, const HuntingComparisonResult& result) {
+  nlohmann::json j{{"vehicle", sc.vehicle_name}, {"variants", nlohmann::json::array()}};
+  nlohmann::json summary = nlohmann::json::object();
+  for (const std::string& k : summary_keys(sc)) summary[k] = nullptr;
+  for (std::size_t i = 0; i < result.variants.size(); ++i) {
+    const VariantResult& v = result.variants[i];
+    const std::string p = v.name + ".";
+    nlohmann::json jv = stability::study_json(sc.study, v.study);
+    jv["name"] = v.name;
+    stability::add_study_summary(summary, sc.study, sc.variants[i].vehicle, v.study, p);
+    if (v.linear) {
+      jv["linear"] = {{"found", v.linear->critical_speed.has_value()},
+                      {"hunting_frequency", v.linear->hunting_frequency},
+                      {"mode", v.linear->mode},
+                      {"note", v.linear->note}};
+      if (v.linear->critical_speed) {
+        jv["linear"]["critical_speed"] = *v.linear->critical_speed;
+        summary[p + "linear_critical_speed"] = *v.linear->critical_speed;
+        summary[p + "linear_hunting_frequency"] = v.linear->hunting_frequency;
+      }
+    }
+    if (const stability::BifurcationPoint* h = history_point(sc, v)) {
+      summary[p + "limit_cycle_amplitude"] = h->max_amplitude;
+      summary[p + "yaw_damper_force_peak"] = h->damper_force_peak;
+      summary[p + "yaw_damper_force_rms"] = h->damper_force_rms;
+      summary[p + "yaw_damper_stroke_peak"] = h->damper_stroke_peak;
+    }
+    if (v.study.failure) jv["failure"] = {{"run", v.study.failure->run}, {"reason", v.study.failure->reason}};
+    j["variants"].push_back(jv);
+  }
+  j["summary"] = summary;
+  return j;
+}
+
+}  // namespace raildyn::hunting_comparison

@@ -1,0 +1,49 @@
+#include "scenarios/kinds/hunting_comparison/hunting_comparison_runner.hpp"
+
+#include <exception>
+
+#include <fmt/format.h>
+
+namespace raildyn::hunting_comparison {
+
+namespace {
+
+LinearResult linear_critical_speed(const vehicle::VehicleParams& vehicle, const LinearSettings& s) {
+  LinearResult out;
+  try {
+    const eigen::CriticalSpeedResult r = eigen::critical_speed(vehicle, s.linearization, s.critical_speed);
+    out.critical_speed = r.speed;
+    if (r.at_unstable) {
+      const eigen::Mode& m = r.at_unstable->modal.modes.at(r.at_unstable->modal.least_stable);
+      out.hunting_frequency = m.frequency;
+      out.mode = m.name;
+    }
+    if (!r.speed)
+      out.note = r.at_unstable ? fmt::format("unstable already at {:.1f} km/h", s.critical_speed.speed_min * 3.6)
+                               : fmt::format("none up to {:.1f} km/h", s.critical_speed.speed_max * 3.6);
+  } catch (const std::exception& e) {
+    out.note = e.what();
+  }
+  return out;
+}
+
+}  // namespace
+
+HuntingComparisonResult run_hunting_comparison(const HuntingComparisonScenario& scenario,
+                                               const ComparisonProgress& progress) {
+  HuntingComparisonResult out;
+  for (const Variant& v : scenario.variants) {
+    VariantResult r;
+    r.name = v.name;
+    if (scenario.linear) {
+      if (progress) progress(v.name, "linear critical speed");
+      r.linear = linear_critical_speed(v.vehicle, *scenario.linear);
+    }
+    r.study = stability::run_study(v.vehicle, scenario.study, scenario.history_speed,
+                                   [&](const std::string& what) { if (progress) progress(v.name, what); });
+    out.variants.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace raildyn::hunting_comparison
