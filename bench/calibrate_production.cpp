@@ -1,5 +1,5 @@
 // Calibration of the `production` hydraulic yaw damper to the vehicle's
-// yaw-damper target (spec vehicle.md section 2, damper.md section 6): peak
+// yaw-damper target (docs/theory/vehicle.md#yaw-damper-target, docs/theory/damper.md#parameter-sets): peak
 // force of a ±5 mm sine test at v̂ = 0.005, 0.01, 0.016, 0.05, 0.1 m/s against
 // F(v̂) = 750 kN·s/m · v̂ up to 12 kN at 0.016 m/s, then 40 kN·s/m.
 //
@@ -37,7 +37,7 @@ using raildyn::damper::HydraulicDamperParams;
 constexpr std::size_t kParameters = 11;
 using Vector = std::array<double, kParameters>;
 
-/// Target peak force [N] at the nominal peak velocity v̂ [m/s] (vehicle.md section 2).
+/// Target peak force [N] at the nominal peak velocity v̂ [m/s] (docs/theory/vehicle.md#yaw-damper-target).
 double target_force(double v) { return v <= 0.016 ? 750e3 * v : 12e3 + 40e3 * (v - 0.016); }
 
 const std::vector<double> kVelocities{0.005, 0.01, 0.016, 0.05, 0.1};   // [m/s]

@@ -1,5 +1,5 @@
 #pragma once
-// Oil + air mixture of spec damper.md section 3, eqs. (14)-(41): density,
+// Oil + air mixture of docs/theory/damper.md#oil-and-air, eqs. (14)-(41): density,
 // tangent bulk modulus, viscosity and free-gas fraction as functions of the
 // absolute pressure, in three regions (I dissolved, II air release, III vapour).
 // Temperature-dependent constants are gathered once in FluidAtTemperature so a
@@ -9,7 +9,7 @@
 
 namespace raildyn::damper {
 
-/// Pressure region of the mixture (spec section 3).
+/// Pressure region of the mixture (docs/theory/damper.md#pressure-regions).
 enum class FluidRegion {
   dissolved,  ///< I: P >= P_sat, all air dissolved
   release,    ///< II: P_vap <= P < P_sat, air release

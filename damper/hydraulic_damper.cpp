@@ -14,7 +14,7 @@
 namespace raildyn::damper {
 namespace {
 
-constexpr double kMinPistonMass = 3.0;  // [kg]: the rod alone weighs that (spec 5.4)
+constexpr double kMinPistonMass = 3.0;  // [kg]: the rod alone weighs that (docs/theory/damper.md#end-joints)
 // |v|/v_ε beyond which the joint velocity's iteration starts from the sliding root [-]:
 // there 1 − tanh(5) = 9e-5, so that start is already within 1e-4 γ/β of the root.
 constexpr double kSlidingStart = 5.0;
@@ -162,7 +162,7 @@ const HydraulicDamperParams& validated(const HydraulicDamperParams& p) {
 std::optional<OneWayValve> make_relief(std::string_view name, const ReliefValveParams& valve,
                                        const FlowLawParams& law, double area) {
   if (!valve.enabled) return std::nullopt;
-  // Cracking ΔP_cr = F_relief / A (spec 5.3) unless given directly.
+  // Cracking ΔP_cr = F_relief / A (docs/theory/damper.md#relief-valves) unless given directly.
   const double cracking = valve.cracking_pressure_difference.value_or(valve.cracking_force / area);
   return OneWayValve(OrificeParams{valve.diameter, valve.length, OrificeClass::thin_bladed}, law,
                      cracking, valve.full_open_pressure_rise, "relief." + std::string(name));
@@ -373,7 +373,7 @@ HydraulicDamper::Domain HydraulicDamper::read_state(const StrokeInput& input,
     storage = fluid_.at(out.temperature);
     fluid = &storage;
   }
-  // Chamber volumes (spec section 1) at the piston position.
+  // Chamber volumes (docs/theory/damper.md#geometry-and-states) at the piston position.
   out.x_p = index_piston_position_ ? z[*index_piston_position_] : input.stroke;
   out.volume_reb = annulus_area_ * (chamber_length_ - out.x_p);
   out.volume_com = piston_area_ * (chamber_length_ + out.x_p);
@@ -504,7 +504,7 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
   const OrificeFlow q_rb = relief_base_ ? relief_base_->flow(dp_base, base_fluid) : OrificeFlow{};
   OrificeFlow q_leak;
   if (params_.leakage.enabled) {
-    // Spec 5.2, laminar Poiseuille flow in the annular gap, added to orifice1. The
+    // docs/theory/damper.md#leakage, laminar Poiseuille flow in the annular gap, added to orifice1. The
     // Couette term −π D_p h ẋ/2 (fluid dragged by the moving piston) is neglected.
     const double h = params_.leakage.gap;
     const double e = params_.leakage.eccentricity;
@@ -536,7 +536,7 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
   const double gain_reb = bulk_reb / (rho_reb * volume_reb);
   const double gain_com = bulk_com / (rho_com * volume_com);
 
-  // Piston velocity relative to the tube and the friction on it (spec 5.1).
+  // Piston velocity relative to the tube and the friction on it (docs/theory/damper.md#friction).
   const bool friction = params_.friction.enabled;
   const double f_c = friction ? params_.friction.coulomb_force : 0.0;
   const double v_eps = params_.friction.smoothing_velocity;
@@ -592,7 +592,7 @@ ElementOutput HydraulicDamper::evaluate(const StrokeInput& input, std::span<cons
     z_dot[2] = -n_bag * (p_res / air_volume) * air_volume_rate;  // eq. (49)
   }
   if (index_temperature_) {
-    // Spec 5.5: m c_p Ṫ = F v_p − hA (T − T_amb), F the force on the piston.
+    // docs/theory/damper.md#temperature: m c_p Ṫ = F v_p − hA (T − T_amb), F the force on the piston.
     const ThermalParams& t = params_.thermal;
     z_dot[*index_temperature_] =
         (piston_force * v_p - t.heat_transfer * (temperature - t.ambient_temperature)) /

@@ -1,5 +1,5 @@
 #pragma once
-// Hydraulic yaw damper of spec damper.md sections 1, 2, 4 and 5: rebound and
+// Hydraulic yaw damper of docs/theory/damper.md (geometry, orifices, chambers, extensions): rebound and
 // compression chambers, reservoir with air bags, piston and base orifices,
 // check valve, and the switchable extensions (friction, leakage, relief valves,
 // end joints, piston mass, thermal state).

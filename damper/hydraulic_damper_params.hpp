@@ -1,8 +1,8 @@
 #pragma once
-// Parameters of the hydraulic yaw damper (spec damper.md sections 1-6).
+// Parameters of the hydraulic yaw damper (docs/theory/damper.md).
 // Plain data, SI units, absolute pressures, temperatures in kelvin. The
-// defaults are the spec's `paper` set with orifice3 = 0.4 mm; every extension
-// of section 5 is off by default.
+// defaults are the `paper` set of docs/theory/damper.md#parameter-sets with orifice3 = 0.4 mm; every extension
+// of docs/theory/damper.md#extensions is off by default.
 
 #include <optional>
 
@@ -11,7 +11,7 @@ namespace raildyn::damper {
 inline constexpr double kAtmosphericPressure = 101325.0;  ///< P_atm [Pa]
 inline constexpr double kZeroCelsius = 273.15;            ///< T0 [K]
 
-/// Law for the short orifice below the flow number 10 (spec eq. 12).
+/// Law for the short orifice below the flow number 10 (docs/theory/damper.md#short-orifices, eq. 12).
 enum class LaminarLaw {
   linear,      ///< C_q = (C_q(10)/10) λ: Q ∝ ΔP (default)
   paper_sqrt,  ///< C_q = δ sqrt(λ): the paper's wording, Q ∝ ΔP^(3/4)
@@ -20,7 +20,7 @@ enum class LaminarLaw {
 /// Orifice class by l/d_h (thin-bladed < 2, short 2..10); `automatic` decides by l/d_h.
 enum class OrificeClass { automatic, thin_bladed, short_tube };
 
-/// State variables of the chambers (spec section 1).
+/// State variables of the chambers (docs/theory/damper.md#geometry-and-states).
 enum class ChamberStates {
   masses,     ///< m_reb, m_com [kg]: mass conserved to round-off (recommended)
   pressures,  ///< P_reb, P_com [Pa], as the paper
@@ -32,7 +32,7 @@ struct OrificeParams {
   OrificeClass forced_class = OrificeClass::automatic;
 };
 
-/// Flow-coefficient law constants (spec eqs. 7-13).
+/// Flow-coefficient law constants (docs/theory/damper.md#orifice-flow, eqs. 7-13).
 struct FlowLawParams {
   double critical_flow_number = 1700.0;  ///< λ_crit of the thin-bladed law [-]
   double tanh_coefficient = 1.9;         ///< C_b [-], tanh(C_b) >= 0.95
@@ -52,10 +52,10 @@ struct FluidParams {
   double viscosity_2 = 3.8e-6;              ///< ν2 at T2 [m²/s]
   double viscosity_temperature_2 = 373.15;  ///< T2 [K]
   double gas_viscosity = 2e-5;              ///< μ_gas [Pa·s]
-  /// Liquid bulk modulus B_l [Pa]; empty: Hayward's estimate (spec eq. 25).
+  /// Liquid bulk modulus B_l [Pa]; empty: Hayward's estimate (docs/theory/damper.md#liquid-bulk-modulus, eq. 25).
   std::optional<double> liquid_bulk_modulus;
   double hayward_temperature_coefficient = 0.0019;  ///< c_T in eq. (25) [1/K]
-  /// Replace the linear release law X(P) by the C¹ law 3s² − 2s³ (spec section 3).
+  /// Replace the linear release law X(P) by the C¹ law 3s² − 2s³ (docs/theory/damper.md#pressure-regions).
   bool smooth_release = false;
   /// false: pure liquid with constant B_l at every pressure (regions II and III
   /// removed), so the negative absolute pressures the paper warns of can be seen.
@@ -101,14 +101,14 @@ struct ReliefValvesParams {
   ReliefValveParams base_compression;    ///< compression chamber → reservoir
 };
 
-/// Seal friction F_f = F_c tanh(ẋ/v_ε) (spec 5.1).
+/// Seal friction F_f = F_c tanh(ẋ/v_ε) (docs/theory/damper.md#friction).
 struct FrictionParams {
   bool enabled = false;
   double coulomb_force = 200.0;        ///< F_c [N]
   double smoothing_velocity = 1e-3;    ///< v_ε [m/s] > 0
 };
 
-/// Laminar annular leakage past the piston (spec 5.2), added to orifice1.
+/// Laminar annular leakage past the piston (docs/theory/damper.md#leakage), added to orifice1.
 struct LeakageParams {
   bool enabled = false;
   double gap = 20e-6;            ///< radial gap h [m]
@@ -130,7 +130,7 @@ struct LaminarBleedParams {
   double length = 10e-3;     ///< capillary length l [m] > 0, with l >= 20 d (fully developed laminar flow)
 };
 
-/// Series stiffness of the rubber end joints, both ends together (spec 5.4).
+/// Series stiffness of the rubber end joints, both ends together (docs/theory/damper.md#end-joints).
 struct EndJointParams {
   bool enabled = false;
   double stiffness = 10e6;   ///< k_s [N/m] > 0
@@ -141,7 +141,7 @@ struct EndJointParams {
   double constraint_time_constant = 1e-5;
 };
 
-/// Temperature of the oil (spec 5.5).
+/// Temperature of the oil (docs/theory/damper.md#temperature).
 struct ThermalParams {
   double temperature = 293.15;  ///< oil temperature, or its initial value with the thermal state [K]
   bool thermal_state = false;   ///< lumped m c_p Ṫ = F ẋ − hA (T − T_amb)

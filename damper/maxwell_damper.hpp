@@ -1,5 +1,5 @@
 #pragma once
-// Maxwell damper element of spec damper.md section 8, the model multibody tools
+// Maxwell damper element of docs/theory/damper.md#maxwell-baseline, the model multibody tools
 // use for a yaw damper: a series spring k_s and a dashpot f(v), optionally a
 // parallel spring k_p. It has the hydraulic damper's interface, so a scenario
 // swaps the two by `type:`.

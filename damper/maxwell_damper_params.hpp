@@ -1,8 +1,8 @@
 #pragma once
-// Parameters of the Maxwell damper element (spec damper.md section 8): a
+// Parameters of the Maxwell damper element (docs/theory/damper.md#maxwell-baseline): a
 // series spring k_s and a dashpot with force law f(v), optionally a parallel
-// spring. Plain data, SI units. The defaults are the spec's "typical yaw
-// damper" (a literature value for another vehicle): k_s = 10 MN/m,
+// spring. Plain data, SI units. The defaults are the "typical yaw
+// damper" of docs/theory/damper.md#maxwell-baseline (a literature value for another vehicle): k_s = 10 MN/m,
 // c1 = 300 kN·s/m to the blow-off at 3 kN (0.01 m/s), then c2 = 20 kN·s/m.
 
 #include <vector>

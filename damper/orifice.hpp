@@ -1,5 +1,5 @@
 #pragma once
-// Orifice flow of spec damper.md section 2, eqs. (3)-(13): flow number λ,
+// Orifice flow of docs/theory/damper.md#orifice-flow, eqs. (3)-(13): flow number λ,
 // flow coefficient C_q of thin-bladed and short orifices, and the volume and
 // mass flow at the mean-pressure fluid state; plus the one-way valves (check
 // valve, relief valves) whose opening area ramps with the pressure difference.
@@ -25,8 +25,8 @@ struct OrificeFlow {
   double mass_flow = 0.0;         ///< ṁ = ρ(P_m) Q [kg/s]
 };
 
-/// Class that l/d_h gives: thin-bladed below 2, short from 2 to 10 (spec
-/// section 2). Returns `automatic` for l/d_h > 10 (long: out of scope) or < 0.
+/// Class that l/d_h gives: thin-bladed below 2, short from 2 to 10 (see
+/// docs/theory/damper.md#flow-number). Returns `automatic` for l/d_h > 10 (long: out of scope) or < 0.
 OrificeClass orifice_class_for(double length_ratio);
 /// True within 0.1 of l/d_h = 2, where the two laws differ about ×3 at λ = 200
 /// (the YAML loader warns there).

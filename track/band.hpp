@@ -1,5 +1,5 @@
 #pragma once
-// Wavelength band of generated irregularities (spec 4).
+// Wavelength band of generated irregularities (docs/theory/track.md#wavelength-band).
 
 namespace raildyn::track {
 
@@ -14,7 +14,7 @@ struct WavelengthBand {
   double omega_min() const;
 };
 
-/// Default band for a speed V [m/s] (spec 4): [max(3 m, V/50 Hz), max(150 m, V/0.4 Hz)].
+/// Default band for a speed V [m/s] (docs/theory/track.md#wavelength-band): [max(3 m, V/50 Hz), max(150 m, V/0.4 Hz)].
 /// Throws std::invalid_argument if V is negative or not finite.
 WavelengthBand default_band(double speed);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The four irregularity channels of spec section 4 and their order.
+// The four irregularity channels of docs/theory/track.md#irregularity-channels and their order.
 
 #include <array>
 #include <cstddef>
@@ -7,7 +7,7 @@
 
 namespace raildyn::track {
 
-/// Irregularity channel (spec 4). Track frame T: y to the left, z up.
+/// Irregularity channel (docs/theory/track.md#irregularity-channels). Track frame T: y to the left, z up.
 /// alignment y_a [m], vertical level z_v [m], cross-level angle θ_c [rad]
 /// (left rail up > 0), gauge deviation g [m] (wider > 0).
 enum class Channel : std::size_t { alignment = 0, vertical = 1, cross_level = 2, gauge = 3 };
@@ -29,7 +29,7 @@ constexpr std::string_view channel_name(Channel c) {
   return names[index(c)];
 }
 
-/// Half the rail-centre distance b [m] (spec 4): z_L,R = z_v ± b θ_c.
+/// Half the rail-centre distance b [m] (docs/theory/track.md#irregularity-channels): z_L,R = z_v ± b θ_c.
 inline constexpr double half_rail_distance = 0.75;
 
 }  // namespace raildyn::track

@@ -1,5 +1,5 @@
 #pragma once
-// Generation of irregularities from a spectrum by a sum of harmonics (spec 4).
+// Generation of irregularities from a spectrum by a sum of harmonics (docs/theory/track.md#generation).
 
 #include <cstddef>
 #include <cstdint>

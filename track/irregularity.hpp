@@ -1,5 +1,5 @@
 #pragma once
-// Track irregularities: the four channels of spec 4 sampled on an s grid.
+// Track irregularities: the four channels of docs/theory/track.md#irregularity-channels sampled on an s grid.
 
 #include <array>
 #include <vector>

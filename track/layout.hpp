@@ -1,6 +1,6 @@
 #pragma once
 // Track layout: tangents, circular arcs and clothoid transitions with cant.
-// Sign convention (spec 1): x along the track at s = 0, y to the left, z up;
+// Sign convention (docs/theory/track.md#layout): x along the track at s = 0, y to the left, z up;
 // curvature κ > 0 curves left (heading increases with s); cant φ > 0 raises the
 // left rail (banks the track frame about +x, roll left side up).
 

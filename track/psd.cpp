@@ -22,7 +22,7 @@ constexpr double rail_distance = 2.0 * half_rail_distance;
 ErriParameters erri_low() { return {.A_a = 2.119e-7, .A_v = 4.032e-7, .A_g = 5.32e-8}; }
 ErriParameters erri_high() { return {.A_a = 6.125e-7, .A_v = 1.080e-6, .A_g = 1.032e-7}; }
 
-// FRA classes 1..6. Source: spec 4, whose A_a and Ωs are marked (verify). The search
+// FRA classes 1..6. Source: docs/theory/track.md#fra, whose A_a and Ωs are marked (verify). The search
 // tool of this workplace found no primary copy of the FRA report (Hamid et al.,
 // DOT/FRA/ORD-83/03, 1983) nor of its usual secondary source (Garg & Dukkipati 1984),
 // so these values are NOT verified against a source: A_v, A_a, Ωs, Ωc and k agree with
@@ -46,7 +46,7 @@ double PowerLawChannel::density_f(double f) const {
   return A[piece] / std::pow(f, n[piece]);
 }
 
-// Coefficients of spec 4 (TB/T 3352-2014, marked verify; not checked against the standard
+// Coefficients of docs/theory/track.md#chinese-ballastless (TB/T 3352-2014, marked verify; not checked against the standard
 // here). Their continuity at the breaks is tested (test_psd.cpp).
 ChineseParameters chinese_ballastless() {
   ChineseParameters p;
@@ -86,7 +86,7 @@ Psd Psd::erri(const ErriParameters& p, std::string name) {
   return psd;
 }
 
-// FRA formulas (spec 4) in cm²/(rad/m), converted to m² (×1e-4). The cross-level PSD is
+// FRA formulas (docs/theory/track.md#fra) in cm²/(rad/m), converted to m² (×1e-4). The cross-level PSD is
 // taken as that of the elevation difference Δz of the rails [cm] (FRA's definition of
 // cross-level), so θ_c = Δz/(2b): S_θ = S_Δz / (2b)², 2b = 1.5 m.
 Psd Psd::fra(const FraParameters& p) {

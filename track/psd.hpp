@@ -1,5 +1,5 @@
 #pragma once
-// Track irregularity spectra (spec 4), all one-sided in Ω [rad/m]:
+// Track irregularity spectra (docs/theory/track.md#spectra), all one-sided in Ω [rad/m]:
 // variance = ∫₀^∞ S(Ω) dΩ. S of alignment, vertical and gauge in m²/(rad/m),
 // S of the cross-level angle in rad²/(rad/m).
 
@@ -13,7 +13,7 @@
 
 namespace raildyn::track {
 
-/// ORE B176 / ERRI spectrum parameters (spec 4), SI.
+/// ORE B176 / ERRI spectrum parameters (docs/theory/track.md#erri), SI.
 struct ErriParameters {
   double A_a;              ///< Alignment roughness [m·rad].
   double A_v;              ///< Vertical roughness [m·rad].
@@ -27,7 +27,7 @@ ErriParameters erri_low();
 /// ERRI high level (A_a 6.125e-7, A_v 1.080e-6, A_g 1.032e-7 m·rad).
 ErriParameters erri_high();
 
-/// FRA class spectrum parameters as tabulated (spec 4): A in cm²·rad/m.
+/// FRA class spectrum parameters as tabulated (docs/theory/track.md#fra): A in cm²·rad/m.
 struct FraParameters {
   int track_class;          ///< FRA class 1..6.
   double A_v;               ///< Vertical roughness [cm²·rad/m].
@@ -49,7 +49,7 @@ struct PowerLawChannel {
   double density_f(double f) const;
 };
 
-/// TB/T 3352-2014 ballastless high-speed spectrum (spec 4). Cross-level is the
+/// TB/T 3352-2014 ballastless high-speed spectrum (docs/theory/track.md#chinese-ballastless). Cross-level is the
 /// elevation difference of the rails [mm] in the standard.
 struct ChineseParameters {
   PowerLawChannel alignment;    ///< Alignment S(f) [mm²/(1/m)].
@@ -59,7 +59,7 @@ struct ChineseParameters {
   double f_min = 0.005;  ///< Lower end of validity [1/m].
   double f_max = 0.5;    ///< Upper end of validity [1/m].
 };
-/// The coefficients of spec 4.
+/// The coefficients of docs/theory/track.md#chinese-ballastless.
 ChineseParameters chinese_ballastless();
 
 /// A spectrum of the four channels, one-sided in Ω [rad/m] (see file comment).

@@ -1,7 +1,7 @@
 #pragma once
 // A body of the vehicle: mass, principal inertia at the centre of mass, nominal
 // position in the track frame T, and which of its six small displacements are
-// degrees of freedom (spec vehicle.md section 1).
+// degrees of freedom (docs/theory/vehicle.md#bodies).
 
 #include <array>
 #include <cstddef>

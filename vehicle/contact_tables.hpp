@@ -42,7 +42,7 @@ struct WheelRailParams {
   /// Search settings; roll_in_rolling_radius is set from the model options.
   wheelrail::ContactSearchOptions search;
   wheelrail::Grid lateral_grid;                        ///< y − y_track [m] (default ±15 mm, 0.05 mm)
-  wheelrail::Grid gauge_grid{-3e-3, 3e-3, 13};         ///< Δgauge [m] of the 2-D tables (spec default)
+  wheelrail::Grid gauge_grid{-3e-3, 3e-3, 13};         ///< Δgauge [m] of the 2-D tables (default of docs/theory/wheelrail.md#gauge-deviation)
   wheelrail::ElasticMaterial material;                 ///< Hertz and Kalker material (E 210 GPa, ν 0.3)
   wheelrail::CreepLawParams creep_law = wheelrail::LinearKalkerParams{};
 };

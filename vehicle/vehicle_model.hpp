@@ -10,7 +10,7 @@
 // Displacements are small, about each body's nominal pose in the track frame T
 // (origin on the centreline at arc length s, moving at V, banked by the cant).
 // Wheelset z_w and φ_w are kinematic from the contact tables (option (b) of
-// spec vehicle.md section 1); see wheelset_contact.hpp.
+// docs/theory/vehicle.md#wheel-rail-forces); see wheelset_contact.hpp.
 
 #include <cstddef>
 #include <memory>
@@ -111,7 +111,7 @@ class VehicleModel {
   /// Kind and typical magnitude of state i (for tolerances and difference steps).
   damper::StateInfo state_info(std::size_t i) const;
 
-  /// Throws std::invalid_argument unless V >= 1 m/s or the wheelsets are fixed (spec 1).
+  /// Throws std::invalid_argument unless V >= 1 m/s or the wheelsets are fixed (docs/theory/vehicle.md#wheel-rail-forces).
   void check_speed(double speed) const;
 
   /// Index into q of a body's DOF, if it is a DOF.

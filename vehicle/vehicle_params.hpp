@@ -12,7 +12,7 @@
 
 namespace raildyn::vehicle {
 
-/// Switches of the model (spec vehicle.md sections 1 and 7).
+/// Switches of the model (docs/theory/vehicle.md#wheel-rail-forces, #the-linear-wheelset).
 struct ModelOptions {
   /// On: normal and creep forces act along the tilted contact frame (contact
   /// angle δ from the tables), which gives the gravitational stiffness and the
@@ -39,7 +39,7 @@ struct VehicleParams {
   ModelOptions options;
 };
 
-/// Lowest speed at which creepages are defined [m/s] (spec 1: "at rest (V < 1 m/s)").
+/// Lowest speed at which creepages are defined [m/s] (docs/theory/vehicle.md#wheel-rail-forces: creepages undefined below 1 m/s).
 inline constexpr double kMinRollingSpeed = 1.0;
 
 }  // namespace raildyn::vehicle

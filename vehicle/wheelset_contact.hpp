@@ -1,5 +1,5 @@
 #pragma once
-// Contact forces on one wheelset, option (b) of spec vehicle.md section 1:
+// Contact forces on one wheelset, option (b) of docs/theory/vehicle.md#wheel-rail-forces:
 // z_w and φ_w kinematic from the contact tables, the wheel normal loads from the
 // dynamic vertical and roll equilibrium (m_w z̈_w and I_x φ̈_w included, with
 // z̈_w = z' ÿ + z'' ẏ², φ̈_w likewise), solved together with ÿ.

@@ -33,7 +33,7 @@ struct ContactTable {
 ContactTable build_contact_table(const ContactModel& model, const Grid& y_grid,
                                  double gauge_deviation = 0.0);
 
-/// One table per gauge deviation of `gauge_grid` (spec default ±3 mm in 0.5 mm steps).
+/// One table per gauge deviation of `gauge_grid` (default ±3 mm in 0.5 mm steps, docs/theory/wheelrail.md#gauge-deviation).
 std::vector<ContactTable> build_contact_table_2d(const ContactModel& model, const Grid& y_grid,
                                                  const Grid& gauge_grid);
 

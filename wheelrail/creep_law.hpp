@@ -64,9 +64,9 @@ struct PolachParams {
   double mu0 = 0.3;        ///< friction at zero slip velocity [-] > 0
   double mu_ratio = 1.0;   ///< A = μ∞/μ0 [-] in (0, 1]
   double mu_decay = 0.0;   ///< B [s/m] >= 0
-  /// Polach 2005 dry set (spec vehicle.md section 3, marked verify there).
+  /// Polach 2005 dry set (docs/theory/wheelrail.md#polach, marked verify there).
   static PolachParams dry();
-  /// Polach 2005 wet set (spec vehicle.md section 3, marked verify there).
+  /// Polach 2005 wet set (docs/theory/wheelrail.md#polach, marked verify there).
   static PolachParams wet();
 };
 

@@ -14,8 +14,8 @@
 namespace raildyn::wheelrail {
 
 struct ElasticMaterial {
-  double youngs_modulus = 210e9;  ///< E [Pa] (spec default)
-  double poisson_ratio = 0.3;     ///< ν [-] (spec default)
+  double youngs_modulus = 210e9;  ///< E [Pa] (default of docs/theory/wheelrail.md#hertz)
+  double poisson_ratio = 0.3;     ///< ν [-] (default of docs/theory/wheelrail.md#hertz)
   /// G = E / (2 (1 + ν)) [Pa] (80.8 GPa for the defaults).
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };

@@ -8,7 +8,7 @@ namespace raildyn::wheelrail {
 namespace s1002 {
 namespace {
 
-// Coefficients of EN 13715 as transcribed in spec vehicle.md section 3.
+// Coefficients of EN 13715 as transcribed in docs/theory/wheelrail.md#profiles.
 constexpr double AA = 1.364323640, BA = 0.066666667;
 constexpr double BB = 3.358537058e-2, CB = 1.565681624e-3, DB = 2.810427944e-5,
                  EB = 5.844240864e-8, FB = 1.562379023e-8, GB = 5.309217349e-15,

@@ -1,6 +1,6 @@
 #pragma once
 // S1002 wheel profile (EN 13715), sections A-H, exactly as the standard's
-// closed-form definition (spec vehicle.md section 3). Coordinates of the
+// closed-form definition (docs/theory/wheelrail.md#profiles). Coordinates of the
 // standard: s [mm] from the taping line, positive toward the field side,
 // -70 mm at the flange back; z [mm] positive toward the flange tip.
 

@@ -26,12 +26,12 @@ constexpr std::array<Choice<d::ChamberStates>, 2> kChamberStates{{
     {"pressures", d::ChamberStates::pressures},
 }};
 
-constexpr double kMaxShortLengthRatio = 10.0;  // l/d_h above which an orifice is long (spec section 2)
+constexpr double kMaxShortLengthRatio = 10.0;  // l/d_h above which an orifice is long (docs/theory/damper.md#flow-number)
 constexpr double kClassBoundary = 2.0;         // l/d_h between thin-bladed and short
 constexpr double kClassBoundaryMargin = 0.1;   // |l/d_h - 2| below which the class is ambiguous
-constexpr double kMinTanhCoefficient = 1.832;  // tanh(C_b) >= 0.95 (spec eq. 8)
+constexpr double kMinTanhCoefficient = 1.832;  // tanh(C_b) >= 0.95 (docs/theory/damper.md#thin-bladed-orifices, eq. 8)
 constexpr double kMinWaltherViscosity = 0.3e-6;  // ν + 0.7 cSt > 1 cSt for log log (eq. 36) [m²/s]
-constexpr double kMinPistonMass = 3.0;         // the rod alone weighs that (spec 5.4) [kg]
+constexpr double kMinPistonMass = 3.0;         // the rod alone weighs that (docs/theory/damper.md#end-joints) [kg]
 
 double circle_area(double diameter) { return std::numbers::pi * diameter * diameter / 4.0; }
 
@@ -151,7 +151,7 @@ void read_reservoir(Reader r, d::ReservoirParams& res, const d::GeometryParams& 
   r.optional("bag_count", res.bag_count, Check::at_least(1.0));
   r.optional("bag_precharge_volume", res.bag_precharge_volume, Kind::volume, Check::positive());
   r.optional("bag_polytropic_index", res.bag_polytropic_index, Kind::dimensionless, Check::at_least(1.0));
-  // Spec eq. (47): the rod pushed in to mid-stroke takes its volume from the bags.
+  // docs/theory/damper.md#reservoir-and-check-valve, eq. (47): the rod pushed in to mid-stroke takes its volume from the bags.
   const double rod_volume = circle_area(g.rod_diameter) * (g.tube_length - g.piston_width) / 2.0;
   const double bags = res.bag_count * res.bag_precharge_volume;
   if (bags <= rod_volume) {

@@ -1,6 +1,6 @@
 #pragma once
-// The field list of a `type: maxwell` damper component file (spec damper.md
-// section 8): the reader, the schema, the defaults and the saver at once.
+// The field list of a `type: maxwell` damper component file (docs/theory/damper.md#maxwell-baseline):
+// the reader, the schema, the defaults and the saver at once.
 //
 //   type: maxwell
 //   series_stiffness: 10 MN/m

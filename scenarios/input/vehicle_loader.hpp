@@ -26,7 +26,7 @@ vehicle::VehicleParams load_vehicle_file(const std::filesystem::path& file, std:
 
 /// Records an error at `key` of `reader` (the speed's own key) when `speed` [m/s]
 /// is below vehicle::kMinRollingSpeed and the vehicle's wheelsets are free: the
-/// creep forces are undefined at rest (spec vehicle.md section 1).
+/// creep forces are undefined at rest (docs/theory/vehicle.md#wheel-rail-forces).
 void check_speed_input(Reader& reader, std::string_view key, double speed, const vehicle::VehicleParams& params);
 
 }  // namespace raildyn::input

@@ -1,5 +1,5 @@
-// Fluid model of spec damper.md section 3: each expected value is either a
-// closed form from the spec's equations, an input that must be reproduced, or
+// Fluid model of docs/theory/damper.md#oil-and-air: each expected value is either a
+// closed form from the manual's equations, an input that must be reproduced, or
 // an independent computation (finite differences, round trips).
 #include <gtest/gtest.h>
 
@@ -40,7 +40,7 @@ TEST(Fluid, WaltherReproducesItsTwoInputPoints) {
 }
 
 TEST(Fluid, HaywardRangeMatchesThePaper) {
-  // Expected: spec eq. (25) and its note "about 10 000-11 200 bar for ν20 = 10-150 cSt":
+  // Expected: docs/theory/damper.md#liquid-bulk-modulus, eq. (25), and its note "about 10 000-11 200 bar for ν20 = 10-150 cSt":
   // (1.30 + 0.15 log10 ν20) · 10⁵ psi with 1 psi = 6894.757 Pa.
   const double b10 = hayward_bulk_modulus_20c(10e-6);
   const double b150 = hayward_bulk_modulus_20c(150e-6);
@@ -120,7 +120,7 @@ TEST(Fluid, BulkModulusIsConsistentWithAPolytropicGas) {
 }
 
 TEST(Fluid, DensityIsContinuousAtTheRegionBoundaries) {
-  // Expected: ρ continuous at P_sat and P_vap (spec section 3): a step ε below the
+  // Expected: ρ continuous at P_sat and P_vap (docs/theory/damper.md#pressure-regions): a step ε below the
   // boundary moves ρ only by the slope, ρ ε/B (B = 2000 Pa just below P_vap), plus round-off.
   const FluidParams params;
   const FluidAtTemperature f = Fluid(params).at(kRoomTemperature);
@@ -140,7 +140,7 @@ TEST(Fluid, BulkModulusJumpsAtTheBoundariesAsThePaperModel) {
   // Expected ratios in closed form from eqs. (24), (32) and (35), with V_liq(P_sat = P_atm) = 1:
   // at P_sat: B_l / B_II = 1 + B_l V_g(P_sat)/(P_sat − P_vap);
   // at P_vap: B_II / (n P_vap) = V/(P_vap V_liq/B_l + V_g + P_vap V_g/(P_sat − P_vap)), X = 1,
-  // V_g = V_g0 (T/T0) (P_atm/P_vap), V = V_liq + V_g. The spec quotes ≈ ×12 and ×19.
+  // V_g = V_g0 (T/T0) (P_atm/P_vap), V = V_liq + V_g. docs/theory/damper.md#pressure-regions quotes ≈ ×12 and ×19.
   const FluidParams params;
   const FluidAtTemperature f = Fluid(params).at(kRoomTemperature);
   const double b_l = f.liquid_bulk_modulus();
@@ -244,7 +244,7 @@ TEST(Fluid, ViscosityFollowsTheRegions) {
 }
 
 TEST(Fluid, PropertiesAreFiniteAtZeroAndNegativePressure) {
-  // Spec: evaluate with max(P, 1 Pa), never NaN.
+  // docs/theory/damper.md#pressure-regions: evaluate with max(P, 1 Pa), never NaN.
   const FluidAtTemperature f = Fluid(FluidParams{}).at(kRoomTemperature);
   for (double p : {0.0, -1e5}) {
     const FluidProperties props = f.properties(p);

@@ -1,5 +1,5 @@
-// Hydraulic damper of spec damper.md sections 1, 4 and 5. Expected values come
-// from the spec's closed forms (rest force, P_air0, cracking pressures) or from
+// Hydraulic damper of docs/theory/damper.md (geometry, chambers, reservoir, extensions). Expected values come
+// from the manual's closed forms (rest force, P_air0, cracking pressures) or from
 // independent computations (finite differences of the states, conservation).
 #include <gtest/gtest.h>
 
@@ -76,7 +76,7 @@ HydraulicDamperParams everything_on() {
 }
 
 TEST(HydraulicDamper, InitialAirPressureFollowsTheAssemblyProcess) {
-  // Expected: eqs. (47)-(48) with the spec's geometry: V_air0 = k V_pre − A_r (L_t − W_p)/2.
+  // Expected: eqs. (47)-(48) with the geometry of docs/theory/damper.md#reservoir-and-check-valve: V_air0 = k V_pre − A_r (L_t − W_p)/2.
   const HydraulicDamper d(HydraulicDamperParams{});
   const double rod_area = std::numbers::pi * 0.035 * 0.035 / 4.0;
   const double v_air0 = 2 * 150e-6 - rod_area * 0.110;
@@ -93,7 +93,7 @@ void expect_rest(const HydraulicDamperParams& params) {
   d.initial_state(z);
   const ElementOutput out = d.evaluate({0.0, 0.0, 0.0}, z, z_dot);
   ASSERT_TRUE(out.valid);
-  // Expected: the gas-spring push-out −(P_air0 − P_atm) A_r (spec section 1).
+  // Expected: the gas-spring push-out −(P_air0 − P_atm) A_r (docs/theory/damper.md#geometry-and-states).
   const double push_out = -(d.initial_air_pressure() - kAtmosphericPressure) * d.rod_area();
   EXPECT_NEAR(out.force, push_out, 1e-9 * std::abs(push_out));
   // Every derivative vanishes. Pressure states see exactly equal pressures, so 0
@@ -246,7 +246,7 @@ TEST(HydraulicDamper, PressureModeRatesMatchFiniteDifferencesOfTheMassMode) {
 }
 
 TEST(HydraulicDamper, ForceIsThePressureBalancePlusFriction) {
-  // Expected: F = P_reb A_a + P_atm A_r − P_com A_p + F_c tanh(ẋ/v_ε) (spec 1, 5.1).
+  // Expected: F = P_reb A_a + P_atm A_r − P_com A_p + F_c tanh(ẋ/v_ε) (docs/theory/damper.md#geometry-and-states, #friction).
   HydraulicDamperParams p;
   p.friction.enabled = true;
   p.chamber_states = ChamberStates::pressures;
@@ -348,7 +348,7 @@ TEST(HydraulicDamper, SwitchedOffPathsReportZero) {
 }
 
 TEST(HydraulicDamper, ReliefValvesAreClosedBelowCrackingAndConductAbove) {
-  // Expected cracking ΔP_cr = F_relief/A_a (rebound) and F_relief/A_p (compression), spec 5.3.
+  // Expected cracking ΔP_cr = F_relief/A_a (rebound) and F_relief/A_p (compression), docs/theory/damper.md#relief-valves.
   HydraulicDamperParams p;
   p.chamber_states = ChamberStates::pressures;
   p.relief.piston_rebound.enabled = true;
@@ -411,7 +411,7 @@ TEST(HydraulicDamper, OutOfDomainStatesAreInvalidNotNaN) {
 }
 
 TEST(HydraulicDamper, WithoutAirReleaseNegativePressuresAreReportedAndInvalid) {
-  // Spec section 7: ignoring air release gives negative absolute pressures: a clear
+  // docs/theory/damper.md#what-the-model-reproduces: ignoring air release gives negative absolute pressures: a clear
   // diagnostic, not a crash. ρ below m_fluid exp(−P_atm/B_l) means P < 0 (eq. 23).
   HydraulicDamperParams p;
   p.fluid.air_release = false;
@@ -582,7 +582,7 @@ TEST(HydraulicDamper, DampedJointsFrictionIsTheTanhLawAtTheSolvedVelocity) {
 }
 
 TEST(HydraulicDamper, ThermalStateRelaxesToAmbient) {
-  // Expected: spec 5.5 at rest, m c_p Ṫ = −hA (T − T_amb).
+  // Expected: docs/theory/damper.md#temperature at rest, m c_p Ṫ = −hA (T − T_amb).
   HydraulicDamperParams p;
   p.thermal.thermal_state = true;
   p.thermal.temperature = 313.15;

@@ -1,4 +1,4 @@
-// The Maxwell damper element (spec damper.md section 8) on its own: the
+// The Maxwell damper element (docs/theory/damper.md#maxwell-baseline) on its own: the
 // dashpot laws, their inverses, the knee, validation and the state equation.
 // Its behaviour on the rig (complex stiffness, k_s → ∞) is in
 // tests/scenarios/test_maxwell_rig.cpp, which links the CVODE rig.
@@ -15,7 +15,7 @@
 namespace raildyn::damper {
 namespace {
 
-// The spec's typical yaw damper (section 8): c1 = 300 kN·s/m, F_b = 3 kN (v_b = 0.01 m/s), c2 = 20 kN·s/m.
+// The typical yaw damper of docs/theory/damper.md#maxwell-baseline: c1 = 300 kN·s/m, F_b = 3 kN (v_b = 0.01 m/s), c2 = 20 kN·s/m.
 MaxwellDamperParams bilinear(double knee_width = 0.0) {
   MaxwellDamperParams p;
   p.law = DashpotLawKind::bilinear;

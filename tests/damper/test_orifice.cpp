@@ -1,5 +1,5 @@
-// Orifice laws of spec damper.md section 2. Expected values come from the
-// spec's equations (7)-(13) evaluated in closed form in the test.
+// Orifice laws of docs/theory/damper.md#orifice-flow. Expected values come from the
+// manual's equations (7)-(13) evaluated in closed form in the test.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,7 +90,7 @@ TEST(Orifice, ShortLawHasLichtarowiczLimits) {
   const double lambda = 1e-3;
   EXPECT_NEAR(eq10.flow_coefficient(lambda) / (lambda / 200.0), 1.0, 1e-5);
   // Slopes at λ = 10: the linear law's C_q(10)/10 over eq. (10)'s K/(10/C_qu + K)²
-  // is 1 + 10/(C_qu K) = 1.063 (the spec's "≈ 1.06").
+  // is 1 + 10/(C_qu K) = 1.063 (the manual's "≈ 1.06", docs/theory/damper.md#short-orifices).
   const double h = 1e-6;
   const double slope_below = (o.flow_coefficient(10.0 - h) - o.flow_coefficient(10.0 - 2 * h)) / h;
   const double slope_above = (o.flow_coefficient(10.0 + 2 * h) - o.flow_coefficient(10.0 + h)) / h;

@@ -2,7 +2,7 @@
 // The small linear vehicle of the stability tests: one bogie (frame free in y
 // and yaw, two wheelsets) on conical wheels (slope 0.1, roll left out of the
 // radii), linear Kalker creep without saturation and the reduced options of
-// spec section 7, with linear springs and dashpots only: primary per axle box,
+// docs/theory/vehicle.md#the-linear-wheelset, with linear springs and dashpots only: primary per axle box,
 // and the frame held to the track laterally and in yaw.
 
 #include "../vehicle/builders.hpp"
@@ -15,7 +15,7 @@ inline vehicle::VehicleParams linear_bogie() {
   v.name = "linear bogie";
   vehicle::BodyParams f;
   f.name = "frame";
-  f.mass = 2400.0;  // hs_emu frame (spec 2)
+  f.mass = 2400.0;  // hs_emu frame (docs/theory/vehicle.md#shipped-vehicles)
   f.inertia = {1944.0, 1314.0, 2400.0};
   f.position = {0.0, 0.0, 0.48};
   f.free = {false, true, false, false, false, true};
@@ -29,7 +29,7 @@ inline vehicle::VehicleParams linear_bogie() {
       const std::string tag = std::string(w) + (side > 0 ? "_l" : "_r");
       v.markers.push_back({tag + "_box", w, {x, side * 1.0, 0.43}});
       v.markers.push_back({tag + "_frame", "frame", {x, side * 1.0, 0.43}});
-      // hs_emu's primary kx, ky (spec 2) with linear dashpots
+      // hs_emu's primary kx, ky (docs/theory/vehicle.md#shipped-vehicles) with linear dashpots
       v.elements.push_back(spring(tag + "_primary", tag + "_frame", tag + "_box", {14.68e6, 6.47e6, 0},
                                   {20e3, 5e3, 0}));
     }

@@ -1,4 +1,4 @@
-// The damper_characterization kind and the Maxwell fit (spec damper.md section 8):
+// The damper_characterization kind and the Maxwell fit (docs/theory/damper.md#maxwell-fit):
 // a Maxwell element's own characterization must give its parameters back.
 
 #include "scenarios/kinds/damper_characterization/characterization_loader.hpp"
@@ -53,7 +53,7 @@ void expect_recovered(const d::MaxwellDamperParams& truth, const MaxwellFit& fit
 }
 
 TEST(Characterization, FitRecoversMaxwellEquivalent) {
-  const auto truth = shipped("maxwell_equivalent.yaml");  // vehicle.md section 2 target
+  const auto truth = shipped("maxwell_equivalent.yaml");  // docs/theory/vehicle.md#yaw-damper-target
   TestPlan plan;  // defaults: ±5 mm at 2..100 mm/s; 0.5 and 1 mm at 2..15 Hz
   // The dynamic tests stay on the c1 branch (|F| <= k_s X = 10 kN < F_b = 12 kN), where the
   // element is linear and Re(1/K*) = 1/k_s exactly.
@@ -85,7 +85,7 @@ TEST(Characterization, FitRecoversMaxwellEquivalent) {
 }
 
 TEST(Characterization, FitRecoversMaxwellTypical) {
-  const auto truth = shipped("maxwell_typical.yaml");  // spec section 8 literature element
+  const auto truth = shipped("maxwell_typical.yaml");  // docs/theory/damper.md#maxwell-baseline literature element
   TestPlan plan;
   // F_b = 3 kN: amplitudes of 0.1 and 0.2 mm keep |F| <= k_s X = 2 kN on the c1 branch.
   plan.dynamic_amplitudes = {0.1e-3, 0.2e-3};

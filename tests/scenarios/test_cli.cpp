@@ -90,7 +90,7 @@ TEST_F(Cli, SetOverridesTheFile) {
   ASSERT_EQ(wider.exit_code, 0) << wider.err;
   const double f04 = nlohmann::json::parse(base.out)["dampers"]["d"]["cases"][0]["peak_compression_force"];
   const double f06 = nlohmann::json::parse(wider.out)["dampers"]["d"]["cases"][0]["peak_compression_force"];
-  EXPECT_GT(f04, 1.2 * f06);  // a wider base orifice lowers the compression force (spec section 7)
+  EXPECT_GT(f04, 1.2 * f06);  // a wider base orifice lowers the compression force (docs/theory/damper.md#what-the-model-reproduces)
 }
 
 TEST_F(Cli, BadInputExitsWithTwoAndWritesNothing) {
@@ -104,7 +104,7 @@ TEST_F(Cli, BadInputExitsWithTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// Spec section 7: "ignoring air release gives negative absolute pressures (must be a
+// docs/theory/damper.md#what-the-model-reproduces: "ignoring air release gives negative absolute pressures (must be a
 // clear diagnostic, not a crash)". The 0.6 mm damper without air release drives
 // the rebound chamber below zero absolute: exit 3, the file is complete and says why.
 TEST_F(Cli, SolverFailureExitsWithThreeAndKeepsTheData) {
@@ -135,7 +135,7 @@ TEST_F(Cli, CheckPrintsWhatWouldRun) {
   EXPECT_NE(o.out.find("18 case(s)"), std::string::npos) << o.out;
 }
 
-// `raildyn fit` on the target Maxwell element gives it back (spec damper.md section 8:
+// `raildyn fit` on the target Maxwell element gives it back (docs/theory/damper.md#maxwell-fit:
 // fitting an element's own characterization is exact up to the solver tolerance) and
 // writes it as a damper file that a rig scenario can use.
 TEST_F(Cli, FitWritesAnElementThatLoadsBack) {
@@ -168,7 +168,7 @@ TEST_F(Cli, FitRefusesARigScenario) {
 }
 
 // kind damper_comparison end to end: a damper against itself has zero errors, against
-// its fitted Maxwell element at 0.6 mm the fluid-shortage delay is missed (spec section 7:
+// its fitted Maxwell element at 0.6 mm the fluid-shortage delay is missed (docs/theory/damper.md#what-the-model-reproduces:
 // 0.6 mm shows obvious fluid shortage, a Maxwell element has none).
 TEST_F(Cli, ComparisonRunsWritesAndPlots) {
   const fs::path scenario = dir_ / "compare.yaml";

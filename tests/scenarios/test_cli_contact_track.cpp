@@ -144,7 +144,7 @@ TEST_F(CliContactTrack, GaugeDeviationTableIsWrittenWhenAsked) {
   H5Fclose(file);
 }
 
-// Spec §3: a cone with roll_in_rolling_radius off has tan γe = λ (1e-6), both annexes;
+// docs/theory/wheelrail.md#equivalent-conicity: a cone with roll_in_rolling_radius off has tan γe = λ (1e-6), both annexes;
 // with roll the value rises to 1.09–1.17 λ, so the flag reaches the model.
 TEST_F(CliContactTrack, ConicalSetupGivesItsSlope) {
   const std::string setup = source("scenarios/contact/conical_0.15.yaml");
@@ -266,7 +266,7 @@ TEST_F(CliContactTrack, ShippedTrackSetupsWriteChannelsLayoutAndPsd) {
       EXPECT_NE(read_dataset(file, path).units, "<missing>") << path;
     EXPECT_EQ(read_dataset(file, "psd/vertical/estimate").units, "m^2/(rad/m)");
     EXPECT_EQ(read_dataset(file, "psd/cross_level/target").units, "rad^2/(rad/m)");
-    // y_L - y_R is the gauge channel (spec 4).
+    // y_L - y_R is the gauge channel (docs/theory/track.md#irregularity-channels).
     const Dataset gauge = read_dataset(file, "gauge"), yl = read_dataset(file, "rails/y_left"),
                   yr = read_dataset(file, "rails/y_right");
     for (std::size_t i = 0; i < n; i += n / 7) EXPECT_NEAR(yl.values[i] - yr.values[i], gauge.values[i], 1e-15);
@@ -333,7 +333,7 @@ TEST_F(CliContactTrack, CsvWithoutUnitsIsBadInput) {
   expect_bad_input("track " + setup.string(), dir_ / "t.h5", {"track.yaml:4:9: irregularities.file", "irr.csv:1"});
 }
 
-// Spec 1: a gauge channel needs a table that moves each rail; a 1-D table cannot use it,
+// docs/theory/wheelrail.md#gauge-deviation: a gauge channel needs a table that moves each rail; a 1-D table cannot use it,
 // nor a 2-D table whose deviations the channel exceeds.
 TEST_F(CliContactTrack, AGaugeChannelWithATableThatCannotUseItIsBadInput) {
   const std::string base = "kind: track\nirregularities:\n  psd: erri_low\n  length: 500 m\ncontact_table: ";

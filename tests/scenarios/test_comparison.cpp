@@ -153,7 +153,7 @@ TEST(Comparison, ShippedMaxwellVsHydraulicFindings) {
   const auto result = run_comparison(std::get<ComparisonScenario>(loaded.scenario));
   ASSERT_FALSE(result.run.failure);
   ASSERT_EQ(result.pairs.size(), 5u);
-  // Fluid shortage with 0.6 mm (damper.md section 7): after the rebound reversal at ±10 mm,
+  // Fluid shortage with 0.6 mm (docs/theory/damper.md#what-the-model-reproduces): after the rebound reversal at ±10 mm,
   // 0.4 Hz the force of d06 needs 3.1 mm of stroke to pass 1 kN, its Maxwell 0.07 mm.
   EXPECT_LT(row(result, "d06_maxwell", "sine_10mm_0.4Hz").shortage_delay_difference, -2.5e-3);
   // With 0.4 mm there is no shortage to miss: 0.29 mm against 0.05 mm.

@@ -67,7 +67,7 @@ TEST(Weighting, WdMatchesIso2631Table3) {
 }
 
 TEST(Weighting, WbIsEn12299FormWithKAtLowFrequency) {
-  // EN 12299's Wb (spec section 6; the same numbers in the EN 12299 implementation of the public
+  // EN 12299's Wb (docs/theory/criteria.md#filters; the same numbers in the EN 12299 implementation of the public
   // comfpy package, filters.py): upward step K (1 + s/(Q5 ω5) + s²/ω5²)/(1 + s/(Q6 ω6) + s²/ω6²)
   // with K = 0.4, written out here independently of Weighting::sections().
   const auto en12299 = [](double f) {
@@ -116,7 +116,7 @@ TEST(Weighting, TimeDomainFilterHasItsResponse) {
 }
 
 TEST(Sperling, WeightingLateralIsScaledVertical) {
-  // Spec section 6: B_h = 1.25 B_v; B_v at 1 Hz evaluated by hand from the formula:
+  // docs/theory/criteria.md#sperling: B_h = 1.25 B_v; B_v at 1 Hz evaluated by hand from the formula:
   // 0.588 sqrt(1.9735 / (0.7223² + 1.5262²)) = 0.48921.
   EXPECT_NEAR(sperling_weighting_vertical(1.0), 0.48921, 5e-5);
   EXPECT_DOUBLE_EQ(sperling_weighting_lateral(3.0), 1.25 * sperling_weighting_vertical(3.0));
@@ -148,8 +148,8 @@ TEST(RunningStability, HsEmuLimits) {
   // two 1850 kg wheelsets, four axles; g = 9.81 m/s² → P0 = 137.49 kN, m+ = 6.1 t.
   const double bogie = 2400.0 + 2.0 * 1850.0;
   const double p0 = (43862.5 + 2.0 * bogie) * 9.81 / 4.0;
-  // Spec section 5 check values: P0 ≈ 137.5 kN → 27.9 kN; m+ ≈ 6.1 t → 5.39 m/s² (both as
-  // the spec rounds them, to half a unit in its last digit).
+  // docs/theory/criteria.md#running-stability check values: P0 ≈ 137.5 kN → 27.9 kN; m+ ≈ 6.1 t → 5.39 m/s² (both as
+  // the manual rounds them, to half a unit in its last digit).
   EXPECT_NEAR(p0, 137.5e3, 50.0);
   EXPECT_NEAR(sum_y_rms_limit(p0), 27.9e3, 50.0);
   EXPECT_NEAR(bogie_acceleration_rms_limit(bogie), 5.39, 0.005);
@@ -241,7 +241,7 @@ TEST(RunningStability, DominantFrequencyBetweenLines) {
 
 TEST(Sperling, PureSineEqualsFormula) {
   // A sine on the 0.1 Hz grid gives one Welch line of amplitude A (rectangular window), so the
-  // discrete Wz is the formula 0.896 (b³ F(f)/f)^(1/10), b = 100 A cm/s², exactly (spec section 6:
+  // discrete Wz is the formula 0.896 (b³ F(f)/f)^(1/10), b = 100 A cm/s², exactly (docs/theory/criteria.md#sperling:
   // exact for periodic signals). Vertical 2 Hz, A = 0.5 m/s²: F = 0.325·2²;
   // lateral 8 Hz, A = 0.2 m/s²: F = 650/8².
   const double fs = 200.0;
@@ -260,7 +260,7 @@ TEST(Sperling, PureSineEqualsFormula) {
 
 TEST(Sperling, RandomSignalScalesWithResolutionToThePower005) {
   // White noise: b_i² = 2 S Δf per line and 1/Δf lines, so Σ b³ F/f ∝ Δf^0.5 and Wz ∝ Δf^0.05
-  // (spec section 6): Wz(0.2 Hz) / Wz(0.1 Hz) = 2^0.05 = 1.0353. 300 s of uniform noise
+  // (docs/theory/criteria.md#sperling): Wz(0.2 Hz) / Wz(0.1 Hz) = 2^0.05 = 1.0353. 300 s of uniform noise
   // (fixed seed); tolerance 0.2 % for the estimate's scatter (measured deviation −0.07 %).
   const double fs = 100.0;
   std::mt19937_64 rng(12299);

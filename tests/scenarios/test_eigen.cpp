@@ -1,5 +1,5 @@
-// The `eigen` kind's machinery (spec vehicle.md section 1, Linearization, and
-// section 5): step independence, structural zeros, the at-rest frequencies,
+// The `eigen` kind's machinery (docs/theory/vehicle.md#linearization and
+// #linear-critical-speed): step independence, structural zeros, the at-rest frequencies,
 // the equivalent linearization and the linear critical speed by bisection.
 #include <gtest/gtest.h>
 
@@ -107,7 +107,7 @@ TEST(Eigen, HydraulicFluidMassesAreReportedApartAsStructuralZeros) {
   const vehicle::Operating op{0.0, 0.0, 0.0};
   const std::vector<double> y = vehicle::static_equilibrium(model, op, model.initial_state()).y;
   const ModalAnalysis m = modal_analysis(model, op, y);
-  ASSERT_EQ(m.structural_zeros.size(), 4u);  // four yaw dampers (spec 2)
+  ASSERT_EQ(m.structural_zeros.size(), 4u);  // four yaw dampers (docs/theory/vehicle.md#shipped-vehicles)
   EXPECT_EQ(m.structural_zeros[0], "bogie1_l_yaw_damper/fluid_mass");
   EXPECT_LT(m.conservation_residual, 1e-9);
 
@@ -136,7 +136,7 @@ TEST(Eigen, HydraulicFluidMassesAreReportedApartAsStructuralZeros) {
 // vehicle library's at-rest test (tests/vehicle/test_at_rest.cpp,
 // BounceAndPitchMatchHandFormulas): carbody bounce sqrt(4 kz/m)/2π and pitch
 // sqrt((4 kz l² + 4 kx h² − m g h)/Iyy)/2π on the secondary springs of hs_emu
-// (spec 2), bogies held, no dampers; and names the modes by their DOF.
+// (docs/theory/vehicle.md#shipped-vehicles), bogies held, no dampers; and names the modes by their DOF.
 TEST(Eigen, AtRestFrequenciesMatchTheHandFormulas) {
   CarOptions c;
   c.dampers = false;
@@ -156,7 +156,7 @@ TEST(Eigen, AtRestFrequenciesMatchTheHandFormulas) {
 }
 
 // The equivalent linearization of the bilinear Maxwell yaw damper (c1 750 kN·s/m
-// to 12 kN, k_s 10 MN/m, spec 2): at a stroke of 0.02 mm the stroke rate stays
+// to 12 kN, k_s 10 MN/m, docs/theory/vehicle.md#yaw-damper-target): at a stroke of 0.02 mm the stroke rate stays
 // below the blow-off velocity 0.016 m/s up to 127 Hz, so the fitted
 // Maxwell element is the damper's own low-speed one (k_s, c1) to the rig's
 // accuracy; the iteration settles on the frequency of the hunting mode.
@@ -181,7 +181,7 @@ TEST(Eigen, EquivalentMaxwellBelowTheKneeIsTheLowSpeedBranch) {
 
 namespace {
 
-/// Wickens' quartic of the restrained conical wheelset (spec 7), with f11, f22
+/// Wickens' quartic of the restrained conical wheelset (docs/theory/vehicle.md#the-linear-wheelset), with f11, f22
 /// from Hertz + Kalker at the static wheel load, b and λ from the contact table,
 /// as tests/vehicle/test_reductions.cpp computes them independently of the model.
 struct Quartic {
@@ -210,8 +210,8 @@ Quartic quartic_of(const vehicle::VehicleModel& model, double ky, double kpsi) {
 
 }  // namespace
 
-// Spec 5: the restrained conical wheelset (k_y 1 MN/m, k_ψ 2 MN·m/rad, cone 0.05,
-// reduced options of spec 7) has its linear critical speed where the quartic's
+// docs/theory/vehicle.md#linear-critical-speed: the restrained conical wheelset (k_y 1 MN/m, k_ψ 2 MN·m/rad, cone 0.05,
+// reduced options of docs/theory/vehicle.md#the-linear-wheelset) has its linear critical speed where the quartic's
 // Hurwitz determinant changes sign (116.689 m/s in tests/vehicle/test_reductions),
 // and there its roots ±iω have ω² = a3/a1: the bisection finds both.
 TEST(Eigen, CriticalSpeedOfTheRestrainedWheelsetIsTheQuarticRoot) {
@@ -275,7 +275,7 @@ std::array<double, 2> hand_bounce_and_pitch(double m, double iyy, double kx, dou
 }  // namespace
 
 // The shipped vehicle files at rest (wheelsets fixed) give the at-rest
-// frequencies of the vehicle library's test: hs_emu (spec 2: 43 862.5 kg,
+// frequencies of the vehicle library's test: hs_emu (docs/theory/vehicle.md#shipped-vehicles: 43 862.5 kg,
 // Iyy 1.654e6 kg·m², kx 0.16, kz 0.19 MN/m per bogie side, l 8.75 m, CG 1.51 m,
 // upper points 0.97 m) and manchester_v1 (32 000 kg, 1.97e6 kg·m², 160 and
 // 430 kN/m, l 9.5 m, CG 1.80 m, secondary 0.8275 m).
@@ -299,7 +299,7 @@ TEST(Eigen, ShippedVehiclesAtRestMatchTheHandFormulas) {
   }
 }
 
-// Spec 1: at rest the creep forces are undefined, so an eigen scenario at 0 km/h
+// docs/theory/vehicle.md#wheel-rail-forces: at rest the creep forces are undefined, so an eigen scenario at 0 km/h
 // with free wheelsets is an input error naming `wheelsets: fixed`; with
 // `wheelsets: fixed` it loads.
 TEST(Eigen, AtRestNeedsFixedWheelsets) {

@@ -46,14 +46,14 @@ void expect_error(const std::string& yaml, const std::string& where, const std::
 }
 
 TEST(MaxwellLoader, ShippedComponentsHoldTheSpecValues) {
-  const auto typical = load_shipped("maxwell_typical.yaml");  // spec damper.md section 8
+  const auto typical = load_shipped("maxwell_typical.yaml");  // docs/theory/damper.md#maxwell-baseline
   EXPECT_EQ(typical.law, d::DashpotLawKind::bilinear);
   EXPECT_EQ(typical.series_stiffness, 10e6);
   EXPECT_EQ(typical.bilinear.low_speed_damping, 300e3);
   EXPECT_EQ(typical.bilinear.blow_off_force, 3e3);
   EXPECT_EQ(typical.bilinear.high_speed_damping, 20e3);
   EXPECT_EQ(typical.bilinear.knee_width, 0.0);
-  const auto equivalent = load_shipped("maxwell_equivalent.yaml");  // vehicle.md section 2
+  const auto equivalent = load_shipped("maxwell_equivalent.yaml");  // docs/theory/vehicle.md#yaw-damper-target
   EXPECT_EQ(equivalent.series_stiffness, 10e6);
   EXPECT_EQ(equivalent.bilinear.low_speed_damping, 750e3);
   EXPECT_EQ(equivalent.bilinear.blow_off_force, 12e3);

@@ -55,7 +55,7 @@ TEST(MaxwellRig, LinearElementFirstHarmonicIsTheAnalyticComplexStiffness) {
     const MaxwellDamper element(p);
     for (const double f : {0.5, 2.0, 5.0, 10.0}) {
       const double omega = 2.0 * std::numbers::pi * f;
-      // K* = k_p + k_s c iω / (k_s + c iω): the spring and dashpot in series (spec section 8).
+      // K* = k_p + k_s c iω / (k_s + c iω): the spring and dashpot in series (docs/theory/damper.md#maxwell-baseline).
       const std::complex<double> ic(0.0, p.damping * omega);
       const std::complex<double> expected = k_p + p.series_stiffness * ic / (p.series_stiffness + ic);
       // Run until the start transient e^(−t/τ) from rest is below 1e-13 before the evaluated
@@ -74,7 +74,7 @@ TEST(MaxwellRig, LinearElementFirstHarmonicIsTheAnalyticComplexStiffness) {
   }
 }
 
-// The spec's typical element (section 8): c1 = 300 kN·s/m to F_b = 3 kN (v_b = 0.01 m/s), c2 = 20 kN·s/m.
+// The typical element of docs/theory/damper.md#maxwell-baseline: c1 = 300 kN·s/m to F_b = 3 kN (v_b = 0.01 m/s), c2 = 20 kN·s/m.
 MaxwellDamperParams typical(double series_stiffness) {
   MaxwellDamperParams p;
   p.law = DashpotLawKind::bilinear;

@@ -1,4 +1,4 @@
-// The paper's findings (spec damper.md section 7) as numeric assertions on the
+// The paper's findings (docs/theory/damper.md#what-the-model-reproduces) as numeric assertions on the
 // shipped matrix `scenarios/rig/paper_matrix.yaml` (the pinned section-4
 // matrix on orifice3 = 0.4, 0.5 and 0.6 mm).
 

@@ -1,7 +1,7 @@
 // The calibration regression of the `production` hydraulic yaw damper
 // (scenarios/dampers/production.yaml, calibrated by bench/calibrate_production.cpp)
-// against the vehicle's yaw-damper target (spec vehicle.md section 2, damper.md
-// section 6), and the regeneration of the Maxwell element fitted to it
+// against the vehicle's yaw-damper target (docs/theory/vehicle.md#yaw-damper-target,
+// docs/theory/damper.md#parameter-sets), and the regeneration of the Maxwell element fitted to it
 // (scenarios/dampers/maxwell_fitted.yaml from scenarios/rig/characterize_production.yaml).
 
 #include <gtest/gtest.h>
@@ -23,13 +23,13 @@ namespace {
 
 const std::filesystem::path kSource = RAILDYN_SOURCE_DIR;
 
-/// vehicle.md section 2: 750 kN·s/m up to the blow-off at 0.016 m/s (12 kN), then 40 kN·s/m.
+/// docs/theory/vehicle.md#yaw-damper-target: 750 kN·s/m up to the blow-off at 0.016 m/s (12 kN), then 40 kN·s/m.
 double target_force(double v) { return v <= 0.016 ? 750e3 * v : 12e3 + 40e3 * (v - 0.016); }
 
 TEST(ProductionDamper, MeetsTheYawDamperTargetInTheFiveMillimetreTest) {
   const auto loaded = input::load_damper_file(kSource / "scenarios/dampers/production.yaml");
   const auto& params = std::get<damper::HydraulicDamperParams>(loaded.params);
-  // damper.md section 6: the production set has friction, massless end joints and relief valves on.
+  // docs/theory/damper.md#parameter-sets: the production set has friction, massless end joints and relief valves on.
   EXPECT_TRUE(params.friction.enabled);
   EXPECT_TRUE(params.end_joints.enabled);
   EXPECT_EQ(params.end_joints.piston_mass, 0.0);
@@ -48,7 +48,7 @@ TEST(ProductionDamper, MeetsTheYawDamperTargetInTheFiveMillimetreTest) {
   for (std::size_t i = 0; i < plan.peak_velocities.size(); ++i) {
     const double v = plan.peak_velocities[i];
     const auto& p = result.characteristic[i];
-    // Tolerances of damper.md section 6: ±25 % at 0.005 m/s, ±10 % at the others.
+    // Tolerances of docs/theory/damper.md#parameter-sets: ±25 % at 0.005 m/s, ±10 % at the others.
     const double tolerance = v < 0.006 ? 0.25 : 0.10;
     const double target = target_force(v);
     EXPECT_NEAR(p.rebound_force, target, tolerance * target) << "rebound at " << v << " m/s";

@@ -1,5 +1,5 @@
-// Conservation checks of the hydraulic damper on the CVODE rig (spec
-// damper.md section 4 and issue "Tests and figures"): fluid mass and energy.
+// Conservation checks of the hydraulic damper on the CVODE rig
+// (docs/theory/damper.md#mass-conservation and issue "Tests and figures"): fluid mass and energy.
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ namespace raildyn::rig {
 namespace {
 
 damper::HydraulicDamperParams paper_damper(double orifice3_diameter) {
-  damper::HydraulicDamperParams p;  // the defaults are the spec's `paper` set
+  damper::HydraulicDamperParams p;  // the defaults are the `paper` set (docs/theory/damper.md#parameter-sets)
   p.orifice3.diameter = orifice3_diameter;
   return p;
 }
@@ -41,10 +41,10 @@ struct MassCase {
 
 class FluidMass : public ::testing::TestWithParam<MassCase> {};
 
-// Spec section 4: m_reb + m_com + ρ_res (V_air0 − V_air) stays constant over 10
+// docs/theory/damper.md#mass-conservation: m_reb + m_com + ρ_res (V_air0 − V_air) stays constant over 10
 // cycles at rtol 1e-6 to 1e-6 of the compression-chamber mass swing with mass
 // states, 1e-3 with pressure states. (The reservoir liquid is incompressible at
-// ρ_res = ρ(P_air0) in the model, so ρ_res stands where the spec writes ρ_l0.)
+// ρ_res = ρ(P_air0) in the model, so ρ_res stands where the reference formulation wrote ρ_l0.)
 TEST_P(FluidMass, IsConservedOverTenCycles) {
   const auto c = GetParam();
   auto params = paper_damper(c.orifice3);

@@ -57,7 +57,7 @@ damper::HydraulicDamperParams paper_d04() { return {}; }  // the defaults are th
 // to be quasi-steady at its peak velocity, so the forces agree (measured 0.04 %;
 // 0.5 % asserted). The ±5 mm sine at the same peak velocity (0.318 Hz) is 2.2 %
 // lower there: the chambers' compressibility delays the force (the F-v
-// hysteresis of spec section 7), which the test also checks.
+// hysteresis of docs/theory/damper.md#what-the-model-reproduces), which the test also checks.
 TEST(RigMotions, TriangleAgreesWithASlowSineAtItsPeakVelocity) {
   const damper::HydraulicDamper d(paper_d04());
   const double v = 0.01;
@@ -126,7 +126,7 @@ TEST(RigMotions, DisplacementFileRunsLikeTheSine) {
   fs::remove_all(dir);
 }
 
-// Spec damper.md section 2: the two laminar laws "give the same rig forces to ~4 digits".
+// docs/theory/damper.md#short-orifices: the two laminar laws "give the same rig forces to ~4 digits".
 TEST(RigMotions, BothLaminarLawsGiveTheSameRigForces) {
   auto linear = paper_d04();
   auto paper = paper_d04();

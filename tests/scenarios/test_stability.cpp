@@ -1,5 +1,5 @@
-// The `stability` kind's ramp method and bifurcation runs (spec vehicle.md
-// section 5) on the small linear bogie of stability_test_vehicle.hpp.
+// The `stability` kind's ramp method and bifurcation runs (docs/theory/vehicle.md#nonlinear-critical-speed)
+// on the small linear bogie of stability_test_vehicle.hpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,7 +33,7 @@ stability::RunSettings run_settings() {
 
 }  // namespace
 
-// Spec 5 (a): for a linear model the ramp method's speed, where the envelope's
+// docs/theory/vehicle.md#nonlinear-critical-speed (a): for a linear model the ramp method's speed, where the envelope's
 // growth rate crosses zero, is the eigenvalue critical speed (eigen kind,
 // bisection to 1e-3 m/s) within 1 % at a deceleration <= 0.1 m/s².
 TEST(Stability, RampOnALinearModelGivesTheEigenvalueCriticalSpeed) {
@@ -58,7 +58,7 @@ TEST(Stability, RampOnALinearModelGivesTheEigenvalueCriticalSpeed) {
   EXPECT_NEAR(d.hunting_frequency, f_hunting, 0.02 * f_hunting);  // 10 periods: a line spacing of f/10, refined
 }
 
-// Spec 5 (b) on the linear bogie: both branches are run at every speed, and
+// docs/theory/vehicle.md#nonlinear-critical-speed (b) on the linear bogie: both branches are run at every speed, and
 // the model being linear, each amplitude is proportional to its disturbance
 // (large/small = 4 within 0.5 %, the integrator's rtol 1e-6 and the 100 Hz
 // sampling of the peaks); below the critical speed the motion has decayed below

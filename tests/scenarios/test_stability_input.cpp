@@ -73,7 +73,7 @@ TEST(StabilityInput, VehicleOverrideOfNoKeyIsReportedAtItsLine) {
   EXPECT_NE(e.find("back_to_back"), std::string::npos) << e;  // the suggestion
 }
 
-// The override changes the vehicle the study runs (spec 2's 1353 mm → 1360 mm).
+// The override changes the vehicle the study runs (docs/theory/vehicle.md#shipped-vehicles: 1353 mm → 1360 mm).
 TEST(StabilityInput, VehicleOverrideReachesTheVehicle) {
   const auto file = write(temp_dir("stability_input") / "ok.yaml", "kind: stability\n" + kVehicle +
                                                                        "vehicle_overrides:\n"

@@ -64,7 +64,7 @@ class TimeDomain : public ::testing::Test {
 // Exit 0, status complete, 101 samples of every named output with its SI unit,
 // and the disturbed wheelsets pushed back: ΣY on ws1 is nonzero, Q near half the
 // static axle load (hs_emu: (43 862.5 + 2 × 2 400 + 4 × 1 850) kg × g / 8 per
-// wheel from the sprung and wheelset masses, spec 2).
+// wheel from the sprung and wheelset masses, docs/theory/vehicle.md#shipped-vehicles).
 TEST_F(TimeDomain, WritesACompleteFileWithTheNamedOutputs) {
   const auto o = run_cli("run " + (dir_ / "run.yaml").string() + " -o " + (dir_ / "r.h5").string(), dir_);
   ASSERT_EQ(o.exit_code, 0) << o.err;

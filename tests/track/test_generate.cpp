@@ -46,7 +46,7 @@ BandCheck check_bands(const Psd& psd, const GeneratedTrack& g, Channel c, std::s
   return r;
 }
 
-// Spec 4: deterministic amplitudes give 1/3-octave band means within ±2 %. The lines of a band
+// docs/theory/track.md#generation: deterministic amplitudes give 1/3-octave band means within ±2 %. The lines of a band
 // are compared with the continuous mean of S over the span they cover (an independent
 // quadrature), so this checks the amplitude normalisation (one-sided, sqrt(2 S ΔΩ)) and the line
 // discretisation. Every band of the generated range is checked, however few lines it holds
@@ -65,7 +65,7 @@ TEST(Generate, DeterministicBandMeansWithinTwoPercent) {
   }
 }
 
-// Spec 4: random amplitudes within 3/sqrt(N_lines), bands of < 100 lines unchecked. Each line's
+// docs/theory/track.md#generation: random amplitudes within 3/sqrt(N_lines), bands of < 100 lines unchecked. Each line's
 // power is S(Ω_k)·E_k with E_k ~ Exp(1), so a band mean of N lines has relative standard
 // deviation ≈ 1/sqrt(N) and 3/sqrt(N) is a 3σ bound that a band exceeds with probability
 // ≈ 0.3 % (more on the high side: the gamma law of the mean is skewed). Over 10 seeds × 4

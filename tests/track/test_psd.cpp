@@ -11,8 +11,8 @@ namespace {
 
 constexpr double two_pi = 2.0 * std::numbers::pi;
 
-// Spec 4 check values, ERRI low over the 3–25 m band: σ = sqrt(∫ S dΩ) with the one-sided Ω
-// convention. The spec gives two significant digits, so the tolerance is half a unit of the
+// docs/theory/track.md#erri check values, ERRI low over the 3–25 m band: σ = sqrt(∫ S dΩ) with the one-sided Ω
+// convention. The manual gives two significant digits, so the tolerance is half a unit of the
 // last digit.
 TEST(ErriLow, CheckValuesOfTheSpec) {
   const Psd psd = Psd::named("erri_low");
@@ -73,7 +73,7 @@ TEST(Chinese, OmegaConversionPreservesVariance) {
 // + δA_i/A_i + δA_{i+1}/A_{i+1} + (δn_i + δn_{i+1}) |ln f|, δ = half a unit of the last digit.
 TEST(Chinese, ContinuousAtBreaksWithinCoefficientRounding) {
   const ChineseParameters p = chinese_ballastless();
-  // Half a unit of the last printed digit of each break (spec 4).
+  // Half a unit of the last printed digit of each break (docs/theory/track.md#chinese-ballastless).
   const std::array<std::vector<double>, 4> df{std::vector<double>{0.0005, 0.00005},      // alignment
                                               std::vector<double>{0.00005, 0.00005, 0.00005},  // vertical
                                               std::vector<double>{0.00005, 0.00005},     // cross-level

@@ -1,7 +1,7 @@
 #pragma once
 // Vehicles built in code for the model tests: a single wheelset on springs to
-// the track, a rigid two-axle bogie, and a car with the hs_emu data of spec
-// vehicle.md section 2 (two bogies, four wheelsets, secondary springs, yaw dampers).
+// the track, a rigid two-axle bogie, and a car with the hs_emu data of
+// docs/theory/vehicle.md#shipped-vehicles (two bogies, four wheelsets, secondary springs, yaw dampers).
 
 #include <memory>
 #include <string>
@@ -25,7 +25,7 @@ inline WheelRailParams cone_wheel_rail(double slope) {
   return p;
 }
 
-/// S1002 on 60E1 1:40, gauge 1435 mm; hs_emu's r0 = 0.430 m and back-to-back 1353 mm (spec 2).
+/// S1002 on 60E1 1:40, gauge 1435 mm; hs_emu's r0 = 0.430 m and back-to-back 1353 mm (docs/theory/vehicle.md#shipped-vehicles).
 inline WheelRailParams s1002_wheel_rail() {
   std::shared_ptr<const wheelrail::Profile> w = wheelrail::make_s1002(), r = wheelrail::make_rail_60e1();
   WheelRailParams p;
@@ -34,7 +34,7 @@ inline WheelRailParams s1002_wheel_rail() {
   return p;
 }
 
-/// Reduced options of spec section 7: no gravitational stiffness, no spin, no roll in the radii.
+/// Reduced options of docs/theory/vehicle.md#the-linear-wheelset: no gravitational stiffness, no spin, no roll in the radii.
 inline ModelOptions reduced_options() {
   ModelOptions o;
   o.gravitational_stiffness = false;
@@ -47,7 +47,7 @@ inline BodyParams wheelset_body(const std::string& name, double x) {
   BodyParams b;
   b.name = name;
   b.kind = BodyKind::wheelset;
-  b.mass = 1850.0;               // hs_emu wheelset (spec 2)
+  b.mass = 1850.0;               // hs_emu wheelset (docs/theory/vehicle.md#shipped-vehicles)
   b.inertia = {967.0, 123.0, 967.0};
   b.position = {x, 0.0, 0.0};
   return b;
@@ -82,7 +82,7 @@ inline VehicleParams rigid_bogie(const WheelRailParams& wr, double a, ModelOptio
   v.name = "rigid bogie";
   BodyParams f;
   f.name = "frame";
-  f.mass = 2400.0;  // hs_emu frame (spec 2)
+  f.mass = 2400.0;  // hs_emu frame (docs/theory/vehicle.md#shipped-vehicles)
   f.inertia = {1944.0, 1314.0, 2400.0};
   f.position = {0.0, 0.0, 0.48};
   f.free = {false, true, false, false, false, true};
@@ -106,7 +106,7 @@ inline VehicleParams rigid_bogie(const WheelRailParams& wr, double a, ModelOptio
   return v;
 }
 
-/// The hs_emu car of spec section 2 built in code (springs and dashpots per
+/// The hs_emu car of docs/theory/vehicle.md#shipped-vehicles built in code (springs and dashpots per
 /// axle box / bogie side, heights above rail), with Maxwell yaw dampers of the
 /// `maxwell_equivalent` target unless `yaw_dampers` is false. `dampers` false
 /// drops every dashpot (undamped modes for the at-rest tests).
@@ -127,7 +127,7 @@ inline VehicleParams hs_emu_car(const WheelRailParams& wr, ModelOptions o, CarOp
   cb.position = {0, 0, 1.51};
   cb.free = c.carbody_free;
   v.bodies.push_back(cb);
-  const double l = 8.75, a = 1.25;  // semi bogie-centre distance, semi wheelbase (spec 2: 17.5 m, 2.50 m)
+  const double l = 8.75, a = 1.25;  // semi bogie-centre distance, semi wheelbase (docs/theory/vehicle.md#shipped-vehicles: 17.5 m, 2.50 m)
   for (int bg = 0; bg < 2; ++bg) {
     const std::string bname = "bogie" + std::to_string(bg + 1);
     const double xb = (bg == 0) ? l : -l;
@@ -148,7 +148,7 @@ inline VehicleParams hs_emu_car(const WheelRailParams& wr, ModelOptions o, CarOp
         v.markers.push_back({tag + "_frame", bname, {xw, side * 1.0, 0.40}});
         v.elements.push_back(spring(tag + "_primary", tag + "_frame", tag + "_box", {14.68e6, 6.47e6, 1.176e6}));
         if (c.dampers) {
-          BilinearDamperParams d{2, 13e3, 0.1, 6.5e3};  // knee 0.1 m/s (spec 2 says 0.01, "verify, probably 0.1")
+          BilinearDamperParams d{2, 13e3, 0.1, 6.5e3};  // knee 0.1 m/s (docs/theory/vehicle.md#shipped-vehicles: the source says 0.01, probably 0.1)
           v.elements.push_back({tag + "_primary_damper", "bilinear_damper", tag + "_frame", tag + "_box", d});
         }
       }
@@ -164,10 +164,10 @@ inline VehicleParams hs_emu_car(const WheelRailParams& wr, ModelOptions o, CarOp
         v.elements.push_back({tag + "_lateral_damper", "bilinear_damper", tag + "_lower", tag + "_upper", d});
       }
       if (c.yaw_dampers) {
-        // Longitudinal, bogie frame to carbody at 1.23 m semi-spacing (spec 2); 0.5 m long.
+        // Longitudinal, bogie frame to carbody at 1.23 m semi-spacing (docs/theory/vehicle.md#shipped-vehicles); 0.5 m long.
         v.markers.push_back({tag + "_yd_frame", bname, {xb, side * 1.23, 0.68}});
         v.markers.push_back({tag + "_yd_body", "carbody", {xb + ((bg == 0) ? 0.5 : -0.5), side * 1.23, 0.68}});
-        damper::MaxwellDamperParams m;  // maxwell_equivalent target (spec 2)
+        damper::MaxwellDamperParams m;  // maxwell_equivalent target (docs/theory/vehicle.md#yaw-damper-target)
         m.bilinear = {750e3, 12e3, 40e3, 0.0};
         m.series_stiffness = 10e6;
         v.elements.push_back({tag + "_yaw_damper", "yaw_damper", tag + "_yd_frame", tag + "_yd_body", YawDamperParams{m}});

@@ -44,7 +44,7 @@ ModelOptions at_rest() {
   return o;
 }
 
-// hs_emu data (spec 2).
+// hs_emu data (docs/theory/vehicle.md#shipped-vehicles).
 constexpr double kMass = 43862.5, kIxx = 1.094e5, kIyy = 1.654e6;
 constexpr double kKx = 0.16e6, kKy = 0.16e6, kKz = 0.19e6;         // per bogie side
 constexpr double kL = 8.75, kB = 1.23, kH = 1.51 - 0.97, kG = 9.81;  // semi bogie distance, semi span, CG above upper points

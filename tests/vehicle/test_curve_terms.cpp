@@ -1,4 +1,4 @@
-// Curve terms of the model (spec vehicle.md section 1): the inertial load and the
+// Curve terms of the model (docs/theory/vehicle.md#curve-terms): the inertial load and the
 // cant's gravity component in the banked track frame, and the curve terms of the
 // creepages with the chord offset and local yaw of a wheelset ahead of T's origin.
 #include <gtest/gtest.h>
@@ -75,7 +75,7 @@ TEST(CurveTerms, InertialLoadAndCantInTheBankedFrame) {
 // curve, conical wheels (slope 0.05) with the roll left out of the radii, spin on.
 // From the rigid-body kinematics in creepage.hpp with y_rel = 0, zero yaw relative
 // to the local track and r = r0 (so Ω r = V): the material velocity at the contact
-// at lateral arm l is V − Ω r − Vκ l, so ξx = −κ l (the "∓ b κ" of spec 1: the outer
+// at lateral arm l is V − Ω r − Vκ l, so ξx = −κ l (the "∓ b κ" of docs/theory/vehicle.md#curve-terms: the outer
 // wheel must roll farther), ξy = 0, and the spin is (Ω sin(±δ) + Vκ cos δ)/V =
 // ±sin δ / r0 + κ cos δ with + toward the centre on the right wheel's normal.
 // The wheelset sits 5 m ahead of T's origin, where the centreline in T lies at

@@ -23,7 +23,7 @@ using namespace raildyn::vehicle::testing;
 
 namespace {
 
-constexpr double kAmplitude = 5e-3;                     // X [m]: the ±5 mm of the EN 13802 test (spec 2)
+constexpr double kAmplitude = 5e-3;                     // X [m]: the ±5 mm of the EN 13802 test (docs/theory/vehicle.md#yaw-damper-target)
 constexpr double kOmega = 2.0 * std::numbers::pi * 2.0;  // ω [rad/s]: 2 Hz, peak 63 mm/s, beyond the knee
 constexpr double kMass = 1e12;                          // [kg]
 
@@ -101,7 +101,7 @@ TEST(DamperInVehicle, SameForceAsOnTheRigForTheSameStroke) {
   }
   std::printf("damper in vehicle vs rig: peak force %.4g N, largest force difference %.3g N, stroke difference %.3g m "
               "(%zu damper states)\n", peak, worst_force, worst_stroke, blk.z_count);
-  EXPECT_GT(peak, 10e3);  // beyond the 12 kN knee region of the target (spec 2): the nonlinear range is exercised
+  EXPECT_GT(peak, 10e3);  // beyond the 12 kN knee region of the target (docs/theory/vehicle.md#yaw-damper-target): the nonlinear range is exercised
   // The slider's deviation from the sine: the damper's work per cycle, π F X, over the
   // spring energy ½ k X², is 2πF/(kX) ~ 1e-7 of X per cycle: 1e-9 m in two periods.
   EXPECT_LT(worst_stroke, 2e-9);

@@ -1,4 +1,4 @@
-// Tread and flange contact on one wheel (spec vehicle.md section 1, option (b)):
+// Tread and flange contact on one wheel (docs/theory/vehicle.md#wheel-rail-forces):
 // the wheel load is shared between the two points by a common approach d,
 // N_p = K_p (d − gap_p)^1.5, and the loads' components along each point's tilted
 // normal balance the applied vertical and lateral loads and the roll moment.

@@ -1,4 +1,4 @@
-// 2-D contact tables in the gauge deviation (spec vehicle.md section 1): a gauge
+// 2-D contact tables in the gauge deviation (docs/theory/wheelrail.md#gauge-deviation): a gauge
 // deviation Δg moves each rail out by Δg/2, so the 2-D table at Δg must give the
 // contact of the 1-D table built for the gauge 1435 mm + Δg, which is an independent
 // contact search (S1002 on 60E1 1:40, hs_emu's back-to-back 1353 mm).

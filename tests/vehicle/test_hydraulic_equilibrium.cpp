@@ -1,4 +1,4 @@
-// Static equilibrium with hydraulic yaw dampers (spec vehicle.md section 1:
+// Static equilibrium with hydraulic yaw dampers (docs/theory/vehicle.md#static-equilibrium:
 // "no drift on a perfect track, keeping each hydraulic damper's fluid mass").
 // The dampers' states are set at rest in closed form (vehicle/damper_rest_state.hpp).
 #include <gtest/gtest.h>
@@ -91,7 +91,7 @@ TEST(HydraulicEquilibrium, HsEmuStaysPutAt300KmH) {
   ConstantSpeedSystem sys(m, V);
   const std::vector<double> y0 = m.initial_state();
   const std::vector<double> mass0 = fluid_masses(m, sys.op(0.0), y0);
-  ASSERT_EQ(mass0.size(), 4u);  // four hydraulic yaw dampers (spec 2)
+  ASSERT_EQ(mass0.size(), 4u);  // four hydraulic yaw dampers (docs/theory/vehicle.md#shipped-vehicles)
 
   const EquilibriumResult eq = static_equilibrium(m, sys.op(0.0), y0);
   EXPECT_LT(eq.residual_norm, 1e-8);  // [m/s², rad/s²], as test_running.cpp

@@ -1,7 +1,7 @@
-// Irregularity kinematics (spec vehicle.md sections 1 and 4): a wheelset sees the
+// Irregularity kinematics (docs/theory/vehicle.md#irregularities-at-the-wheels): a wheelset sees the
 // track channels at its own arc position s + x_w: alignment y_a (its lateral
 // position on the rails is y − y_a), vertical level z_v and cross-level θ_c (its
-// kinematic z and roll, so that the rails at ±b are at z_v ± b θ_c, the spec's
+// kinematic z and roll, so that the rails at ±b are at z_v ± b θ_c, the manual's
 // z_L,R), gauge deviation g (the 2-D tables' second argument: y_L,R = y_a ± g/2),
 // and their rates V d/ds.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Spec vehicle.md section 7: the linear wheelset the full model reduces to.
+// docs/theory/vehicle.md#the-linear-wheelset: the linear wheelset the full model reduces to.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -44,14 +44,14 @@ Wickens wickens_of(const VehicleModel& model, double wheel_load) {
 
 // With gravitational stiffness, spin and roll-in-radius off and conical wheels,
 // the linearized wheelset rows of the full model equal Wickens' equations
-// (spec 7) to 1e-6: m ÿ + 2 f22/V ẏ − 2 f22 ψ + k_y y = 0,
+// (docs/theory/vehicle.md#the-linear-wheelset) to 1e-6: m ÿ + 2 f22/V ẏ − 2 f22 ψ + k_y y = 0,
 // I ψ̈ + 2 f11 b²/V ψ̇ + 2 f11 b λ/r0 y + k_ψ ψ = 0 (f11 ≠ f22 as Kalker gives them).
 TEST(Reductions, LinearizedWheelsetRowsAreWickens) {
   const double ky = 1e6, kpsi = 2e6, V = 30.0;
   const VehicleModel model(restrained_wheelset(cone_wheel_rail(kSlope), ky, kpsi, reduced_options()));
   ASSERT_EQ(model.size(), 4u);  // [y, ψ, ẏ, ψ̇]
   const Wickens w = wickens_of(model, 1850.0 * 9.81 / 2.0);
-  EXPECT_NEAR(w.lambda, kSlope, 1e-9);  // the cone without roll: Δr = 2λy exactly (spec 3)
+  EXPECT_NEAR(w.lambda, kSlope, 1e-9);  // the cone without roll: Δr = 2λy exactly (docs/theory/wheelrail.md#equivalent-conicity)
   const Eigen::MatrixXd j = jacobian(model, {0, 0, V}, model.initial_state(), 1e-3);
   Eigen::Matrix<double, 2, 4> ref;
   ref << -ky / w.m, 2 * w.f22 / w.m, -2 * w.f22 / (w.m * V), 0.0,
@@ -150,7 +150,7 @@ double measured_wavelength(const VehicleModel& model, std::size_t body, double V
 
 }  // namespace
 
-// Free conical wheelset at 5 m/s: Klingel's wavelength 2π sqrt(r0 b/λ) (spec 7, ±0.5 %).
+// Free conical wheelset at 5 m/s: Klingel's wavelength 2π sqrt(r0 b/λ) (docs/theory/vehicle.md#the-linear-wheelset, ±0.5 %).
 TEST(Reductions, KlingelWavelengthOfAWheelset) {
   const VehicleModel model(restrained_wheelset(cone_wheel_rail(kSlope), 0.0, 0.0, reduced_options()));
   const Wickens w = wickens_of(model, 1850.0 * 9.81 / 2.0);
@@ -160,12 +160,12 @@ TEST(Reductions, KlingelWavelengthOfAWheelset) {
   EXPECT_NEAR(measured, klingel, 5e-3 * klingel);
 }
 
-// Rigid two-axle bogie (semi-wheelbase a = 1.25 m). Spec 7 gives
+// Rigid two-axle bogie (semi-wheelbase a = 1.25 m). docs/theory/vehicle.md#the-linear-wheelset gives
 // 2π sqrt(r0 b/λ (1 + a²/b²)), derived with f11 = f22. The same derivation
 // (inertia neglected: Σ lateral creep = 0 gives ẏ = Vψ; the yaw balance
 // 4ψ̇/V (f11 b² + f22 a²) + 4 f11 b λ y/r0 = 0) with Kalker's f11 ≠ f22 gives
 // 2π sqrt(r0 b/λ (1 + f22 a²/(f11 b²))); here f22/f11 = C22/C11 ≈ 0.90, so the
-// spec's form would be 4 % long. Checked to ±0.5 % at 5 m/s.
+// manual's f11 = f22 form would be 4 % long. Checked to ±0.5 % at 5 m/s.
 TEST(Reductions, KlingelWavelengthOfARigidBogie) {
   const double a = 1.25;
   const VehicleModel model(rigid_bogie(cone_wheel_rail(kSlope), a, reduced_options()));

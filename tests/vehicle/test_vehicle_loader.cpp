@@ -1,5 +1,5 @@
-// The YAML vehicle loader: the shipped vehicles load with the data of spec
-// vehicle.md section 2 and build a model; the loaded hs_emu is the code-built
+// The YAML vehicle loader: the shipped vehicles load with the data of
+// docs/theory/vehicle.md#shipped-vehicles and build a model; the loaded hs_emu is the code-built
 // one of builders.hpp (same eigenvalues at rest).
 #include <gtest/gtest.h>
 
@@ -51,27 +51,27 @@ std::vector<std::complex<double>> oscillatory_eigenvalues_at_rest(const VehicleP
 
 TEST(VehicleLoader, HsEmuHasTheSpecData) {
   const VehicleParams p = input::load_vehicle_file(kVehicles + "hs_emu.yaml");
-  // 7 bodies: carbody, 2 bogie frames, 4 wheelsets (spec 2).
+  // 7 bodies: carbody, 2 bogie frames, 4 wheelsets (docs/theory/vehicle.md#shipped-vehicles).
   ASSERT_EQ(p.bodies.size(), 7u);
   EXPECT_EQ(p.bodies[0].name, "carbody");
-  EXPECT_DOUBLE_EQ(p.bodies[0].mass, 43862.5);      // spec 2 carbody mass
-  EXPECT_DOUBLE_EQ(p.bodies[0].inertia.y(), 1.654e6);  // spec 2 carbody Iyy
-  EXPECT_DOUBLE_EQ(p.bodies[0].position.z(), 1.51);    // spec 2 carbody CG height
+  EXPECT_DOUBLE_EQ(p.bodies[0].mass, 43862.5);      // docs/theory/vehicle.md#shipped-vehicles: carbody mass
+  EXPECT_DOUBLE_EQ(p.bodies[0].inertia.y(), 1.654e6);  // docs/theory/vehicle.md#shipped-vehicles: carbody Iyy
+  EXPECT_DOUBLE_EQ(p.bodies[0].position.z(), 1.51);    // docs/theory/vehicle.md#shipped-vehicles: carbody CG height
   EXPECT_EQ(p.bodies[4].name, "bogie2");
-  EXPECT_DOUBLE_EQ(p.bodies[4].position.x(), -8.75);   // spec 2: bogie centres 17.5 m apart
+  EXPECT_DOUBLE_EQ(p.bodies[4].position.x(), -8.75);   // docs/theory/vehicle.md#shipped-vehicles: bogie centres 17.5 m apart
   EXPECT_EQ(p.bodies[6].name, "ws4");
   EXPECT_EQ(p.bodies[6].kind, BodyKind::wheelset);
-  EXPECT_DOUBLE_EQ(p.bodies[6].position.x(), -10.0);   // -8.75 m - 2.50 m / 2 (spec 2)
-  EXPECT_DOUBLE_EQ(p.bodies[6].mass, 1850.0);          // spec 2 wheelset mass
-  // Left-side points mirrored: the right secondary upper point of bogie 1 at y = -1.23 m (span 2.46 m, spec 2).
+  EXPECT_DOUBLE_EQ(p.bodies[6].position.x(), -10.0);   // -8.75 m - 2.50 m / 2 (docs/theory/vehicle.md#shipped-vehicles)
+  EXPECT_DOUBLE_EQ(p.bodies[6].mass, 1850.0);          // docs/theory/vehicle.md#shipped-vehicles: wheelset mass
+  // Left-side points mirrored: the right secondary upper point of bogie 1 at y = -1.23 m (span 2.46 m, docs/theory/vehicle.md#shipped-vehicles).
   EXPECT_DOUBLE_EQ(marker(p, "bogie1_secondary_upper_r").position.y(), -1.23);
   EXPECT_EQ(marker(p, "bogie1_secondary_upper_r").body, "carbody");
   const auto& primary = std::get<SpringDamperParams>(element(p, "bogie2_primary1_r").params);
-  EXPECT_DOUBLE_EQ(primary.stiffness.x(), 14.68e6);  // spec 2 primary kx per axle box
+  EXPECT_DOUBLE_EQ(primary.stiffness.x(), 14.68e6);  // docs/theory/vehicle.md#shipped-vehicles: primary kx per axle box
   EXPECT_EQ(element(p, "bogie2_primary1_r").marker_j, "bogie2_box1_r");
   const auto& stop = std::get<BumpStopParams>(element(p, "bogie1_lateral_bump_stop").params);
-  EXPECT_DOUBLE_EQ(stop.clearance, 0.040);  // spec 2: free +-40 mm (verify)
-  // Four yaw dampers (spec 2), the default variant `hydraulic` = production.yaml.
+  EXPECT_DOUBLE_EQ(stop.clearance, 0.040);  // docs/theory/vehicle.md#shipped-vehicles: free +-40 mm (verify)
+  // Four yaw dampers (docs/theory/vehicle.md#shipped-vehicles), the default variant `hydraulic` = production.yaml.
   int yaw = 0;
   for (const ElementParams& e : p.elements)
     if (e.type == "yaw_damper") {
@@ -82,8 +82,8 @@ TEST(VehicleLoader, HsEmuHasTheSpecData) {
   // 15 elements per bogie: 4 primary springs, 4 primary dampers, 2 secondary
   // springs, 2 lateral dampers, 2 yaw dampers, 1 bump stop.
   EXPECT_EQ(p.elements.size(), 30u);
-  EXPECT_DOUBLE_EQ(p.wheel_rail.wheelset.back_to_back, 1.353);  // spec 2
-  EXPECT_DOUBLE_EQ(p.wheel_rail.track.inclination, 1.0 / 40.0);  // spec 2: 1:40
+  EXPECT_DOUBLE_EQ(p.wheel_rail.wheelset.back_to_back, 1.353);  // docs/theory/vehicle.md#shipped-vehicles
+  EXPECT_DOUBLE_EQ(p.wheel_rail.track.inclination, 1.0 / 40.0);  // docs/theory/vehicle.md#shipped-vehicles: 1:40
   const VehicleModel model(p);
   // q: 6 (carbody) + 2 x 6 (frames) + 4 x 2 (wheelsets y, yaw); z: 4 dampers x its states.
   EXPECT_EQ(model.num_q(), 26u);
@@ -95,7 +95,7 @@ TEST(VehicleLoader, YawDamperVariantIsOneKey) {
     const auto& m = std::get<damper::MaxwellDamperParams>(
         std::get<YawDamperParams>(element(p, "bogie1_yaw_damper_l").params).model);
     if (std::string(variant) == "maxwell_equivalent") {
-      EXPECT_DOUBLE_EQ(m.series_stiffness, 10e6);               // spec 2 yaw damper target: k_s 10 MN/m
+      EXPECT_DOUBLE_EQ(m.series_stiffness, 10e6);               // docs/theory/vehicle.md#yaw-damper-target: k_s 10 MN/m
       EXPECT_DOUBLE_EQ(m.bilinear.low_speed_damping, 750e3);    // c1 750 kN*s/m
     } else {
       EXPECT_NE(m.series_stiffness, 10e6);  // fitted to production's characterization, not the target itself
@@ -106,21 +106,21 @@ TEST(VehicleLoader, YawDamperVariantIsOneKey) {
 TEST(VehicleLoader, ManchesterV1HasTheSpecData) {
   const VehicleParams p = input::load_vehicle_file(kVehicles + "manchester_v1.yaml");
   ASSERT_EQ(p.bodies.size(), 7u);
-  EXPECT_DOUBLE_EQ(p.bodies[0].mass, 32000.0);  // spec 2 carbody mass
-  EXPECT_DOUBLE_EQ(p.bodies[2].position.x(), 9.5 + 1.28);  // semi bogie distance + semi-wheelbase (spec 2)
+  EXPECT_DOUBLE_EQ(p.bodies[0].mass, 32000.0);  // docs/theory/vehicle.md#shipped-vehicles: carbody mass
+  EXPECT_DOUBLE_EQ(p.bodies[2].position.x(), 9.5 + 1.28);  // semi bogie distance + semi-wheelbase (docs/theory/vehicle.md#shipped-vehicles)
   const auto& arb = std::get<SpringDamperParams>(element(p, "bogie1_anti_roll_bar").params);
-  EXPECT_DOUBLE_EQ(arb.rotational_stiffness.x(), 940e3);  // spec 2 anti-roll bar 940 kN*m/rad
+  EXPECT_DOUBLE_EQ(arb.rotational_stiffness.x(), 940e3);  // docs/theory/vehicle.md#shipped-vehicles: anti-roll bar 940 kN*m/rad
   const auto& stop = std::get<BumpStopParams>(element(p, "bogie2_lateral_bump_stop").params);
   ASSERT_EQ(stop.forces.size(), 8u);
-  EXPECT_DOUBLE_EQ(stop.forces.back(), 230000.0);  // spec 2: 230 000 N at 65 mm
+  EXPECT_DOUBLE_EQ(stop.forces.back(), 230000.0);  // docs/theory/vehicle.md#shipped-vehicles: 230 000 N at 65 mm
   EXPECT_DOUBLE_EQ(stop.penetrations.back(), 0.040);  // 65 mm - 25 mm clearance
-  for (const ElementParams& e : p.elements) EXPECT_NE(e.type, "yaw_damper");  // no yaw dampers (spec 2)
-  EXPECT_DOUBLE_EQ(p.wheel_rail.wheelset.nominal_radius, 0.46);  // spec 2 r0
+  for (const ElementParams& e : p.elements) EXPECT_NE(e.type, "yaw_damper");  // no yaw dampers (docs/theory/vehicle.md#shipped-vehicles)
+  EXPECT_DOUBLE_EQ(p.wheel_rail.wheelset.nominal_radius, 0.46);  // docs/theory/vehicle.md#shipped-vehicles: r0
   const VehicleModel model(p);
   EXPECT_EQ(model.num_z(), 0u);
 }
 
-// The file and builders.hpp describe the same car (same data, spec 2). The
+// The file and builders.hpp describe the same car (same data, docs/theory/vehicle.md#shipped-vehicles). The
 // differences: the file's bump stops (free within +-40 mm: no force at rest)
 // and the carbody end of bogie 2's yaw dampers 0.5 m forward of the frame end
 // instead of rearward (an x-directed force: its moment does not depend on the

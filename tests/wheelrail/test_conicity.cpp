@@ -17,7 +17,7 @@ DeltaRFunction delta_r_of(const ContactModel& m, Grid g = {}) {
 }
 }  // namespace
 
-// Spec §3: a cone with roll_in_rolling_radius off gives exactly its slope, by
+// docs/theory/wheelrail.md#equivalent-conicity: a cone with roll_in_rolling_radius off gives exactly its slope, by
 // both EN 15302 methods (Annex B: Δr = 2λy is Klingel's linear case; Annex C:
 // the regression line of a line), to 1e-6, at every amplitude.
 TEST(Conicity, ConeWithoutRollIsItsSlope) {
@@ -30,7 +30,7 @@ TEST(Conicity, ConeWithoutRollIsItsSlope) {
   }
 }
 
-// Spec §3: with roll the small-amplitude value is λ/(1 - λ(r0 + R_r)/b),
+// docs/theory/wheelrail.md#equivalent-conicity: with roll the small-amplitude value is λ/(1 - λ(r0 + R_r)/b),
 // R_r the rail-head transverse radius at the contact (R80 here), b half the
 // lateral distance between the contact points; to 0.5 % at every amplitude
 // (the cone has no flange, so none is in flange contact).
@@ -41,7 +41,7 @@ TEST(Conicity, ConeWithRollMatchesTheRollFormula) {
   const double b = 0.5 * (c.wheel(Side::left).contact().y - c.wheel(Side::right).contact().y);
   const double rail_radius = 1.0 / c.wheel(Side::left).contact().rail_lateral_curvature;
   const double expected = lambda / (1.0 - lambda * (r0 + rail_radius) / b);
-  EXPECT_GT(expected / lambda, 1.09);  // spec: 1.09 to 1.17 λ at λ = 0.15
+  EXPECT_GT(expected / lambda, 1.09);  // docs/theory/wheelrail.md#equivalent-conicity: 1.09 to 1.17 λ at λ = 0.15
   EXPECT_LT(expected / lambda, 1.17);
   const DeltaRFunction dr = delta_r_of(m);
   for (double amp = 0.5e-3; amp <= 7.01e-3; amp += 0.5e-3) {
@@ -49,7 +49,7 @@ TEST(Conicity, ConeWithRollMatchesTheRollFormula) {
   }
 }
 
-// Published values quoted by the issue and the spec (approximate):
+// Published values quoted by the issue and docs/theory/wheelrail.md#equivalent-conicity (approximate):
 // S1002 on 60E1 1:40,
 // 1435/1360 mm, tan γe at 3 mm about 0.15-0.2.
 TEST(Conicity, S1002On60E1At3mmIsInTheLiteratureBand) {

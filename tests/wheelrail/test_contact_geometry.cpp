@@ -11,7 +11,7 @@ using namespace raildyn::wheelrail;
 using namespace raildyn::wheelrail::testing_setups;
 
 // Symmetric setup: mirror symmetry of the geometry gives Δr(-y) = -Δr(y),
-// δ_L(y) = δ_R(-y), r_L(y) = r_R(-y), roll(-y) = -roll(y) (spec §1).
+// δ_L(y) = δ_R(-y), r_L(y) = r_R(-y), roll(-y) = -roll(y) (docs/theory/wheelrail.md#frames-and-signs).
 TEST(ContactGeometry, SymmetricSetupIsMirrorSymmetric) {
   const ContactModel m = s1002_60e1();
   const ContactTable t = build_contact_table(m, {-10e-3, 10e-3, 201});

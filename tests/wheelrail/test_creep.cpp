@@ -40,7 +40,7 @@ TEST(CreepLaw, LinearKalkerUsesTheTable) {
   EXPECT_DOUBLE_EQ(f.mz, g * std::pow(ab, 1.5) * c.c23 * -2e-4 - g * ab * ab * c.c33 * 0.05);
 }
 
-// Spec §3 check: Polach with k_A = k_S = 1, A = 1, and Shen-Hedrick-Elkins
+// docs/theory/wheelrail.md#polach check: Polach with k_A = k_S = 1, A = 1, and Shen-Hedrick-Elkins
 // reduce to Kalker's slope at small creep (0.1 %), in each direction and for
 // pure spin (Polach's spin term -> -G (ab)^1.5 C23 φ).
 TEST(CreepLaw, SmallCreepSlopeIsKalkers) {
@@ -86,7 +86,7 @@ TEST(CreepLaw, SaturateAtFrictionTimesLoad) {
   EXPECT_LT(p.fx, 0.0);
 }
 
-// Spec §3 check: with the dry and wet sets, the small-creep slope is
+// docs/theory/wheelrail.md#polach check: with the dry and wet sets, the small-creep slope is
 // (k_A + k_S)/2 of Kalker's, and the high-slip limit is A μ0 N (friction
 // decayed at a large slip velocity).
 TEST(CreepLaw, PolachDryAndWetSets) {

@@ -17,7 +17,7 @@ std::pair<double, double> ab_for(double theta_deg) {
 }
 }  // namespace
 
-// Published Hertz table (spec §3, from Timoshenko & Goodier's table): θ = 45°
+// Published Hertz table (docs/theory/wheelrail.md#hertz, from Timoshenko & Goodier's table): θ = 45°
 // gives m = 1.926, n = 0.604 (three decimals).
 TEST(Hertz, CoefficientsAt45Degrees) {
   const auto [A, B] = ab_for(45.0);
@@ -46,7 +46,7 @@ TEST(Hertz, CircularLimitIsTheSphereSolution) {
   EXPECT_NEAR(h.stiffness / (4.0 / 3.0 * e_star * std::sqrt(r_eff)), 1.0, 1e-12);
 }
 
-// Rolling-direction convention (spec §3): a along x; if A < B, a = m c > b.
+// Rolling-direction convention (docs/theory/wheelrail.md#hertz): a along x; if A < B, a = m c > b.
 // The load-approach law N = K_H δ^1.5 holds at any load, and the ellipse
 // reproduces the given curvature ratio through Johnson's relations
 // B/A = ((a/b)² E(e) - K(e)) / (K(e) - E(e)) (independent check).
@@ -64,7 +64,7 @@ TEST(Hertz, OrientationAndConsistency) {
   EXPECT_THROW(hertz_contact(1.0, -0.5, 1e4), std::invalid_argument);
 }
 
-// Kalker 1990, Table E.3 (and spec §3): a/b = 1, ν = 0.25.
+// Kalker 1990, Table E.3 (and docs/theory/wheelrail.md#kalker): a/b = 1, ν = 0.25.
 TEST(Kalker, TableValuesAtCircularContact) {
   const KalkerCoefficients c = kalker_coefficients(1.0, 0.25);
   EXPECT_DOUBLE_EQ(c.c11, 4.12);
@@ -72,7 +72,7 @@ TEST(Kalker, TableValuesAtCircularContact) {
   EXPECT_DOUBLE_EQ(c.c23, 1.47);
 }
 
-// Interpolation as the spec states it: linear in ν between the 0.25 and 0.5
+// Interpolation as docs/theory/wheelrail.md#kalker states it: linear in ν between the 0.25 and 0.5
 // columns, linear in the tabulated ratio. Expected values computed by hand
 // from Table E.3 entries.
 TEST(Kalker, InterpolatesLinearly) {

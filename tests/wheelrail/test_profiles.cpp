@@ -7,7 +7,7 @@
 
 using namespace raildyn::wheelrail;
 
-// EN 13715 via spec vehicle.md §3: each section's formula meets the next one
+// EN 13715 via docs/theory/wheelrail.md#profiles: each section's formula meets the next one
 // to 2e-4 mm at the common bound.
 TEST(S1002, ContinuousAtEverySectionBound) {
   for (int k = 0; k + 1 < 8; ++k) {

@@ -1,6 +1,6 @@
 #pragma once
-// The `comparison` scenario (hunting with each yaw-damper variant, spec
-// vehicle.md section 5, last point): the same vehicle, track (perfect tangent)
+// The `comparison` scenario (hunting with each yaw-damper variant,
+// docs/theory/vehicle.md#nonlinear-critical-speed): the same vehicle, track (perfect tangent)
 // and speeds with each variant: the stability kind's study (ramp, bifurcation,
 // EN 14363) and the eigen kind's linear critical speed, side by side.
 

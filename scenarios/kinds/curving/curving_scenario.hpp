@@ -1,8 +1,8 @@
 #pragma once
 // The `curving` scenario: a vehicle through a canted curve with clothoid
 // transitions at a stated speed or cant deficiency, on perfect track or with
-// irregularities; EN 14363 running-safety quantities per wheel (spec vehicle.md
-// section 5): quasi-static on the constant-radius part, dynamic maxima along the run.
+// irregularities; EN 14363 running-safety quantities per wheel (docs/theory/criteria.md#running-safety-on-curves):
+// quasi-static on the constant-radius part, dynamic maxima along the run.
 
 #include <memory>
 #include <optional>

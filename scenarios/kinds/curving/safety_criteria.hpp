@@ -1,5 +1,5 @@
 #pragma once
-// Running safety on curves (EN 14363 quantities, spec vehicle.md section 5) and the
+// Running safety on curves (EN 14363 quantities, docs/theory/criteria.md#running-safety-on-curves) and the
 // curve's speed and cant deficiency: pure functions, SI units.
 
 #include <span>

@@ -4,7 +4,7 @@
 // velocities and amplitudes (the peak force–velocity characteristic, rebound
 // and compression apart) and small-amplitude sine tests over a frequency list
 // (first-harmonic dynamic stiffness k′ and damping c′, F ≈ k′x + c′ẋ), and
-// optionally a Maxwell element fitted to them (spec damper.md section 8).
+// optionally a Maxwell element fitted to them (docs/theory/damper.md#maxwell-fit).
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
-// Fits a bilinear Maxwell element to a damper's characterization, as spec
-// damper.md section 8 says: the dashpot law from the peak force–velocity
+// Fits a bilinear Maxwell element to a damper's characterization, as
+// docs/theory/damper.md#maxwell-fit says: the dashpot law from the peak force–velocity
 // characteristic, k_s from the small-amplitude complex compliance by least
 // squares, 1/k_s = Re(1/K*) = k′/(k′² + ω²c′²). Pure functions.
 
@@ -46,7 +46,7 @@ struct MaxwellFit {
 /// std::invalid_argument otherwise or when c1, c2 or v_b come out <= 0.
 damper::BilinearDashpotParams fit_bilinear(const std::vector<double>& velocities, const std::vector<double>& forces);
 
-/// The fit of spec section 8. The dashpot law uses both strokes of every
+/// The fit of docs/theory/damper.md#maxwell-fit. The dashpot law uses both strokes of every
 /// characteristic point as (velocity at the peak force, peak force): there the
 /// series spring carries no rate, so these are points of the dashpot law itself
 /// at any frequency. Throws std::invalid_argument when the data cannot give a

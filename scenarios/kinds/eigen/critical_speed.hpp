@@ -1,5 +1,5 @@
 #pragma once
-// Linear critical speed (spec vehicle.md section 5): the lowest speed at which
+// Linear critical speed (docs/theory/vehicle.md#linear-critical-speed): the lowest speed at which
 // a mode (structural zeros excluded) crosses into the right half-plane, found
 // by a scan on a speed grid and bisection between the last stable and the first
 // unstable speed; the hunting mode is the crossing mode at the unstable bound.

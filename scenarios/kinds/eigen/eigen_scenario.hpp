@@ -1,7 +1,7 @@
 #pragma once
 // The `eigen` scenario: a vehicle (or one per yaw-damper variant) linearized on
 // tangent track at a list of speeds, and optionally its linear critical speed
-// (spec vehicle.md sections 1 and 5).
+// (docs/theory/vehicle.md#linearization, #linear-critical-speed).
 
 #include <optional>
 #include <string>

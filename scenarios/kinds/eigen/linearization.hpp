@@ -1,6 +1,6 @@
 #pragma once
-// The linear system of a vehicle model at an equilibrium (spec vehicle.md
-// section 1, Linearization, rules i and iii): the central-difference Jacobian
+// The linear system of a vehicle model at an equilibrium (docs/theory/vehicle.md#linearization,
+// rules 1 and 2): the central-difference Jacobian
 // with a step per state kind, and the conserved quantities (each hydraulic
 // damper's fluid mass) whose gradients are left null vectors of it.
 

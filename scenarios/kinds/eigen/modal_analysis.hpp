@@ -1,6 +1,6 @@
 #pragma once
-// Eigenvalues and modes of a vehicle model at an equilibrium (spec vehicle.md
-// section 1, Linearization): the Jacobian of linearization.hpp with the
+// Eigenvalues and modes of a vehicle model at an equilibrium (docs/theory/vehicle.md#linearization,
+// #eigenvalues-and-modes): the Jacobian of linearization.hpp with the
 // conserved quantities reduced out (rule i), eigenvalues by Eigen, each mode
 // named by the body DOF (or element state) that dominates it.
 
@@ -15,7 +15,7 @@
 
 namespace raildyn::eigen {
 
-/// A mode is unstable when Re λ exceeds this [1/s] (spec 1, rule i).
+/// A mode is unstable when Re λ exceeds this [1/s] (docs/theory/vehicle.md#linearization, rule 2).
 inline constexpr double kStabilityThreshold = 1e-6;
 
 struct Mode {

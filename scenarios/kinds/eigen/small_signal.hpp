@@ -1,6 +1,6 @@
 #pragma once
-// The small-signal laws the `eigen` kind linearizes on (spec vehicle.md
-// section 1, rule ii and iv): bilinear dashpots on their low-speed slope c1,
+// The small-signal laws the `eigen` kind linearizes on (docs/theory/vehicle.md#linearization,
+// rules 3 and 4): bilinear dashpots on their low-speed slope c1,
 // hydraulic dampers with friction off and `laminar_law: linear`, and each
 // nonlinear yaw damper either replaced by the linear Maxwell element fitted to
 // its first harmonic at a stated stroke amplitude and frequency (`equivalent`)

@@ -1,7 +1,7 @@
 #pragma once
 // The `ride` scenario: carbody floor accelerations above each bogie and at the
 // centre from runs on irregular track at a list of speeds and yaw-damper
-// variants, evaluated by Sperling's Wz and EN 12299 (spec vehicle.md section 6).
+// variants, evaluated by Sperling's Wz and EN 12299 (docs/theory/criteria.md#sperling, #en-12299-comfort).
 
 #include <memory>
 #include <string>
@@ -32,7 +32,7 @@ struct RideScenario {
   double duration = 300.0;       ///< evaluated record per case [s] > 0; EN 12299 N_MV needs >= 300 s
   double sample_rate = 200.0;    ///< [Hz]; the EN 12299 weightings are defined to 100 Hz
   double floor_height = 1.2;     ///< floor points' height above the rail-top plane [m] (verify)
-  double sperling_resolution = 0.1;  ///< Δf of the Welch spectra for Wz [Hz] (spec 6)
+  double sperling_resolution = 0.1;  ///< Δf of the Welch spectra for Wz [Hz] (docs/theory/criteria.md#sperling)
   /// Floor points: floor_above_<bogie> at each bogie centre's x and floor_centre at the carbody CG's x, y = 0.
   std::vector<time_domain::FloorPoint> floor_points;
   time_domain::SolverSettings solver;

@@ -1,5 +1,5 @@
 #pragma once
-// The ramp method's detection (spec vehicle.md section 5 (a)), a pure function
+// The ramp method's detection (docs/theory/vehicle.md#nonlinear-critical-speed, (a)), a pure function
 // of the decelerating run's wheelset lateral displacements: the envelope is the
 // rms over one hunting period centred at each sample (the largest over the
 // wheelsets); the critical speed is where it falls below the threshold for the

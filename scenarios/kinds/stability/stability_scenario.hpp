@@ -1,7 +1,7 @@
 #pragma once
 // The `stability` scenario: a vehicle on perfect tangent track, its nonlinear
 // critical speed by the ramp method and its bifurcation diagram (limit-cycle
-// amplitude against speed on both branches), spec vehicle.md section 5, with
+// amplitude against speed on both branches), docs/theory/vehicle.md#nonlinear-critical-speed, with
 // the EN 14363:2016 running-stability evaluation of the ramp run.
 
 #include <optional>
@@ -20,7 +20,7 @@ enum class RampCriterion {
 };
 
 /// Ramp method: start above the critical speed with every wheelset displaced,
-/// decelerate at a constant rate (spec 5 (a)).
+/// decelerate at a constant rate (docs/theory/vehicle.md#nonlinear-critical-speed, (a)).
 struct RampSettings {
   double initial_speed = 0.0;          ///< V at t = 0 [m/s] > 0
   double final_speed = 0.0;            ///< the run ends at this speed [m/s] >= 1 m/s, < initial_speed
@@ -36,7 +36,7 @@ struct RampSettings {
   double duration() const { return (initial_speed - final_speed) / deceleration; }
 };
 
-/// Bifurcation diagram (spec 5 (b)): at each speed one run from a large and one
+/// Bifurcation diagram (docs/theory/vehicle.md#nonlinear-critical-speed, (b)): at each speed one run from a large and one
 /// from a small disturbance of every wheelset; the limit-cycle amplitude is half
 /// the peak-to-peak wheelset lateral displacement over [settling_time, settling_time + measure_time].
 struct BifurcationSettings {

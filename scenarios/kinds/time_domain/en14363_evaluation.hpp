@@ -1,6 +1,6 @@
 #pragma once
-// EN 14363:2016 running stability of a time-domain run (spec vehicle.md
-// section 5): the sliding rms of ΣY of each wheelset (normal method) and of the
+// EN 14363:2016 running stability of a time-domain run (docs/theory/criteria.md#running-stability):
+// the sliding rms of ΣY of each wheelset (normal method) and of the
 // bogie-frame lateral acceleration above each wheelset (simplified method),
 // each against its limit, by the functions of scenarios/criteria/running_stability.
 

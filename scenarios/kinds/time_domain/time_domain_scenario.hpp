@@ -1,7 +1,7 @@
 #pragma once
 // The `time_domain` scenario: a vehicle on a track setup (layout and
 // irregularities) with a speed profile, integrated by CVODE for a duration and
-// sampled at a fixed rate (spec vehicle.md sections 1 and 5).
+// sampled at a fixed rate (docs/theory/vehicle.md#time-integration).
 
 #include <memory>
 #include <string>

@@ -22,7 +22,7 @@ struct ChannelReport {
   /// The band with the largest |relative error| among those holding at least min_lines lines.
   std::optional<track::BandComparison> worst;
   /// Lines a band needs to count for `worst`: 1 for deterministic amplitudes, 100 for
-  /// random ones (spec 4: their band means scatter by 3/sqrt(N); fewer lines are unchecked).
+  /// random ones (docs/theory/track.md#generation: their band means scatter by 3/sqrt(N); fewer lines are unchecked).
   std::size_t min_lines = 1;
 };
 

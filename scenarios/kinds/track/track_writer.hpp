@@ -1,7 +1,7 @@
 #pragma once
 // The track setup and its report in a result file.
 //
-// Root: s, alignment, vertical, cross_level, gauge (spec 4 channels); rails/y_left,
+// Root: s, alignment, vertical, cross_level, gauge (docs/theory/track.md#irregularity-channels); rails/y_left,
 // y_right, z_left, z_right; layout/s, x, y, heading, curvature, cant (φ > 0 left rail
 // up), cant_height; psd/<channel>/omega, estimate, target and psd/<channel>/bands/lo,
 // centre, hi, lines, estimate, target, relative_error (attributes sigma, sigma_target).
