@@ -46,13 +46,13 @@ int main(int argc, char** argv) {
   const std::string file = argc > 1 ? argv[1] : RAILDYN_SOURCE_DIR "/scenarios/data/rig/maxwell_vs_hydraulic.yaml";
   const int repetitions = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
   auto loaded = load_scenario(file, {});
-  auto scenario = std::get<comparison::ComparisonScenario>(loaded.scenario);
+  auto scenario = std::get<damper_comparison::ComparisonScenario>(loaded.scenario);
 
-  comparison::ComparisonResult timed;
+  damper_comparison::ComparisonResult timed;
   double best = 1e300;
   for (int r = 0; r < repetitions; ++r) {
     const auto start = std::chrono::steady_clock::now();
-    timed = comparison::run_comparison(scenario);
+    timed = damper_comparison::run_comparison(scenario);
     best = std::min(best, seconds_since(start));
   }
   std::size_t hydraulic_cases = 0, maxwell_cases = 0;
@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
 
   const double rtol = scenario.rig.solver.relative_tolerance;
   scenario.rig.solver.relative_tolerance = 1e-9;
-  const auto reference = comparison::run_comparison(scenario);
+  const auto reference = damper_comparison::run_comparison(scenario);
 
   bool complete = !timed.run.failure && !reference.run.failure && timed.pairs.size() == reference.pairs.size();
   double worst = 0.0;
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     const auto& b = reference.pairs[p];
     complete = a.cases.size() == b.cases.size();
     for (std::size_t c = 0; complete && c < a.cases.size(); ++c, ++rows)
-      for (const auto& f : comparison::comparison_fields()) {
+      for (const auto& f : damper_comparison::comparison_fields()) {
         if (std::string_view(f.unit) != "1") continue;  // the relative errors
         const double x = a.cases[c].metrics.*(f.member), y = b.cases[c].metrics.*(f.member);
         if (std::isnan(x) && std::isnan(y)) continue;

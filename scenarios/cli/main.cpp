@@ -3,13 +3,14 @@
 #include <CLI/CLI.hpp>
 
 #include "scenarios/cli/commands.hpp"
-#include "scenarios/cli/exit_codes.hpp"
+#include "scenarios/run/exit_codes.hpp"
 #include "scenarios/cli/setup_commands.hpp"
+#include "scenarios/run/run_support.hpp"
 
 int main(int argc, char** argv) {
   using namespace raildyn::cli;
   CLI::App app{"raildyn: railway vehicle dynamics with physical hydraulic yaw dampers"};
-  app.set_version_flag("--version", std::string("raildyn ") + RAILDYN_VERSION);
+  app.set_version_flag("--version", std::string("raildyn ") + raildyn::run::version());
   app.require_subcommand(1);
 
   RunOptions run;
@@ -80,7 +81,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? kSuccess : kBadInput;
+    return code == 0 ? raildyn::run::kSuccess : raildyn::run::kBadInput;
   }
   if (*run_cmd) return run_command(run);
   if (*fit_cmd) return fit_command(fit);
@@ -89,5 +90,5 @@ int main(int argc, char** argv) {
   if (*plot_cmd) return plot_command(plot_file, plot_dir);
   if (*contact_cmd) return contact_command(contact);
   if (*track_cmd) return track_command(track);
-  return kBadInput;
+  return raildyn::run::kBadInput;
 }

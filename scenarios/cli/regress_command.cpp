@@ -13,10 +13,10 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include "scenarios/cli/child_processes.hpp"
+#include "scenarios/run/child_processes.hpp"
 #include "scenarios/cli/commands.hpp"
-#include "scenarios/cli/exit_codes.hpp"
-#include "scenarios/cli/run_support.hpp"
+#include "scenarios/run/exit_codes.hpp"
+#include "scenarios/run/run_support.hpp"
 #include "scenarios/registry/scenario_file.hpp"
 
 namespace raildyn::cli {
@@ -47,7 +47,7 @@ struct Scenario {
   LoadedScenario loaded;
   std::string name;  ///< path relative to DIR
   fs::path result;   ///< its result file in the output folder
-  std::optional<ChildExit> exit;
+  std::optional<run::ChildExit> exit;
   std::vector<ExpectationOutcome> outcomes;
   std::string problem;  ///< why its run failed, else empty
 };
@@ -59,8 +59,8 @@ std::string read_file(const fs::path& path) {
   return text.str();
 }
 
-ChildCommand scenario_command(const Scenario& s) {
-  ChildCommand c;
+run::ChildCommand scenario_command(const Scenario& s) {
+  run::ChildCommand c;
   c.args = {"run", s.loaded.file.string(), "--json", "-o", s.result.string()};
   c.stdout_file = s.result;
   c.stdout_file.replace_extension(fmt::format(".json.partial-{}", static_cast<long>(getpid())));
@@ -75,7 +75,7 @@ int regress_command(const RegressOptions& options) {
   const fs::path dir(options.dir);
   if (!fs::is_directory(dir)) {
     std::cerr << "error: " << options.dir << ": not a directory\n";
-    return kBadInput;
+    return run::kBadInput;
   }
   // Load every scenario before anything runs: bad input anywhere stops the suite.
   std::vector<Scenario> scenarios;
@@ -93,12 +93,12 @@ int regress_command(const RegressOptions& options) {
   }
   if (bad) {
     std::cerr << "raildyn regress: invalid input, nothing was run\n";
-    return kBadInput;
+    return run::kBadInput;
   }
   if (scenarios.empty()) {
     std::cerr << "error: " << options.dir << ": no scenario with an expect: block"
               << (options.label.empty() ? "" : " and label " + options.label) << '\n';
-    return kBadInput;
+    return run::kBadInput;
   }
 
   const bool keep = !options.output.empty();
@@ -112,29 +112,29 @@ int regress_command(const RegressOptions& options) {
 
   const auto start = std::chrono::steady_clock::now();
   std::size_t finished = 0;
-  run_children(
+  run::run_children(
       scenarios.size(), options.jobs, [&](std::size_t i) { return scenario_command(scenarios[i]); },
-      [&](std::size_t i) { progress_line("regress", scenarios[i].name, finished, scenarios.size()); },
-      [&](std::size_t i, const ChildExit& exit) {
+      [&](std::size_t i) { run::progress_line("regress", scenarios[i].name, finished, scenarios.size()); },
+      [&](std::size_t i, const run::ChildExit& exit) {
         ++finished;
         Scenario& s = scenarios[i];
         s.exit = exit;
-        const ChildCommand command = scenario_command(s);
+        const run::ChildCommand command = scenario_command(s);
         nlohmann::json report;
-        if (exit.code == kSuccess || exit.code == kSolverFailure)
+        if (exit.code == run::kSuccess || exit.code == run::kSolverFailure)
           report = nlohmann::json::parse(read_file(command.stdout_file), nullptr, /*allow_exceptions=*/false);
-        if (exit.code != kSuccess || report.is_discarded())
+        if (exit.code != run::kSuccess || report.is_discarded())
           s.problem = fmt::format("{} (log: {})", exit.describe(), command.stderr_file.string());
         s.outcomes = check_expectations(s.loaded.expectations,
                                         report.is_object() ? report.value("summary", nlohmann::json()) : nlohmann::json());
         std::error_code ec;
         if (keep && report.is_object()) {
           fs::path json_file = s.result;
-          write_text_file_atomically(json_file.replace_extension(".json").string(), report.dump(2) + "\n");
+          run::write_text_file_atomically(json_file.replace_extension(".json").string(), report.dump(2) + "\n");
         }
         fs::remove(command.stdout_file, ec);
       });
-  end_progress();
+  run::end_progress();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<std::pair<std::string, ExpectationOutcome>> rows;
@@ -159,8 +159,8 @@ int regress_command(const RegressOptions& options) {
     std::error_code ec;
     fs::remove_all(out, ec);
   }
-  if (run_failures > 0) return kSolverFailure;
-  return failed > 0 ? kCheckFailed : kSuccess;
+  if (run_failures > 0) return run::kSolverFailure;
+  return failed > 0 ? run::kCheckFailed : run::kSuccess;
 }
 
 }  // namespace raildyn::cli

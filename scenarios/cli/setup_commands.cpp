@@ -1,5 +1,7 @@
 #include "scenarios/cli/setup_commands.hpp"
 
+#include "scenarios/run/run_support.hpp"
+
 namespace raildyn::cli {
 
 std::filesystem::path result_file_path(const std::string& output, const std::string& file) {
@@ -13,7 +15,7 @@ std::filesystem::path output_path(const SetupOptions& options) { return result_f
 
 void add_setup_fields(nlohmann::json& report, const SetupOptions& options, const std::string& kind,
                       const std::optional<std::string>& failure) {
-  report["raildyn_version"] = RAILDYN_VERSION;
+  report["raildyn_version"] = run::version();
   report["scenario"] = options.file;
   report["kind"] = kind;
   report["status"] = failure ? "computation_failure" : "complete";

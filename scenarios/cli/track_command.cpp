@@ -4,8 +4,8 @@
 
 #include <fmt/format.h>
 
-#include "scenarios/cli/exit_codes.hpp"
-#include "scenarios/cli/run_support.hpp"
+#include "scenarios/run/exit_codes.hpp"
+#include "scenarios/run/run_support.hpp"
 #include "scenarios/cli/setup_commands.hpp"
 #include "scenarios/kinds/track/track_loader.hpp"
 #include "scenarios/kinds/track/track_report.hpp"
@@ -15,29 +15,29 @@ namespace raildyn::cli {
 
 int track_command(const SetupOptions& options) {
   const auto loaded = load_setup(options, track_setup::load_track_setup);
-  if (!loaded) return kBadInput;
+  if (!loaded) return run::kBadInput;
   const track_setup::TrackSetup& setup = loaded->setup;
   const track_setup::TrackReport report = track_setup::analyse_track(setup);
   const auto output = output_path(options);
   try {
     io::ResultFile file(output);
-    write_root_attributes(file, "track", options.file, "complete", loaded->resolved_yaml);
+    run::write_root_attributes(file, "track", options.file, "complete", loaded->resolved_yaml);
     track_setup::write_track_results(file, setup, report);
     file.commit();
   } catch (const std::exception& e) {
     std::cerr << "error: cannot write " << output.string() << ": " << e.what() << '\n';
-    return kBadInput;
+    return run::kBadInput;
   }
   if (options.json) {
     nlohmann::json j = track_setup::track_json(setup, report);
     add_setup_fields(j, options, "track", std::nullopt);
     std::cout << j.dump(2) << '\n';
   } else {
-    std::cout << fmt::format("raildyn {}: {} (track)\n", RAILDYN_VERSION, options.file);
+    std::cout << fmt::format("raildyn {}: {} (track)\n", run::version(), options.file);
     std::cout << track_setup::format_track_summary(setup, report);
     std::cout << "results: " << output.string() << " (status complete)\n";
   }
-  return kSuccess;
+  return run::kSuccess;
 }
 
 }  // namespace raildyn::cli

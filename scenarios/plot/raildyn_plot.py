@@ -36,7 +36,8 @@ PLOTTERS = {
     "curving": plot_curving.plot_curving,
     "ride": plot_ride.plot_ride,
     "stability": plot_stability.plot_stability,
-    "comparison": plot_hunting_comparison.plot_hunting_comparison,
+    "hunting_comparison": plot_hunting_comparison.plot_hunting_comparison,
+    "comparison": plot_hunting_comparison.plot_hunting_comparison,  # result files of raildyn 0.1
 }
 
 

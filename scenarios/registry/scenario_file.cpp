@@ -1,95 +1,157 @@
 #include "scenarios/registry/scenario_file.hpp"
 
 #include <array>
+#include <utility>
 
-#include "scenarios/kinds/damper_characterization/characterization_loader.hpp"
-#include "scenarios/kinds/damper_comparison/comparison_loader.hpp"
-#include "scenarios/kinds/contact/contact_loader.hpp"
-#include "scenarios/kinds/damper_rig/rig_loader.hpp"
-#include "scenarios/kinds/eigen/eigen_loader.hpp"
-#include "scenarios/kinds/time_domain/time_domain_loader.hpp"
-#include "scenarios/kinds/curving/curving_loader.hpp"
-#include "scenarios/kinds/ride/ride_loader.hpp"
-#include "scenarios/kinds/stability/stability_loader.hpp"
-#include "scenarios/kinds/hunting_comparison/hunting_comparison_loader.hpp"
-#include "scenarios/kinds/sweep/sweep_loader.hpp"
+#include <fmt/format.h>
+
 #include "scenarios/input/text_list.hpp"
 #include "scenarios/registry/summary_keys.hpp"
 
 namespace raildyn {
+namespace {
 
-std::string scenario_kind_name(ScenarioKind kind) {
-  switch (kind) {
-    case ScenarioKind::damper_rig: return "damper_rig";
-    case ScenarioKind::damper_characterization: return "damper_characterization";
-    case ScenarioKind::damper_comparison: return "damper_comparison";
-    case ScenarioKind::eigen: return "eigen";
-    case ScenarioKind::time_domain: return "time_domain";
-    case ScenarioKind::curving: return "curving";
-    case ScenarioKind::ride: return "ride";
-    case ScenarioKind::stability: return "stability";
-    case ScenarioKind::hunting_comparison: return "comparison";
-    case ScenarioKind::sweep: return "sweep";
-    case ScenarioKind::contact: return "contact";
+template <class List>
+struct KindTable;
+
+template <class... Kinds>
+struct KindTable<KindList<Kinds...>> {
+  static constexpr std::size_t count = sizeof...(Kinds);
+
+  template <class K>
+  static constexpr std::size_t former_count() {
+    if constexpr (requires { K::former_names; }) return K::former_names.size();
+    else return 0;
   }
-  return "unknown";
+
+  static constexpr std::size_t entry_count = count + (former_count<Kinds>() + ...);
+
+  /// One name `kind:` accepts: a kind's current name, or a former one (read with a warning).
+  struct Entry {
+    std::string_view name;
+    std::size_t kind;  ///< index in ScenarioKinds
+  };
+
+  /// Current names first (entry i is kind i), then the former ones.
+  static constexpr std::array<Entry, entry_count> entries() {
+    std::array<Entry, entry_count> out{};
+    std::size_t n = 0, index = 0;
+    ((out[n++] = {Kinds::name, index++}), ...);
+    index = 0;
+    (
+        [&] {
+          if constexpr (requires { Kinds::former_names; })
+            for (const auto former : Kinds::former_names) out[n++] = {former, index};
+          ++index;
+        }(),
+        ...);
+    return out;
+  }
+
+  /// The choices for Reader::choice: each entry's name, valued by its position.
+  static constexpr std::array<input::Choice<std::size_t>, entry_count> choices() {
+    std::array<input::Choice<std::size_t>, entry_count> out{};
+    const auto all = entries();
+    for (std::size_t i = 0; i < entry_count; ++i) out[i] = {all[i].name, i};
+    return out;
+  }
+
+  /// Calls f(std::integral_constant<std::size_t, I>{}) for the kind at `index`.
+  template <class F>
+  static decltype(auto) dispatch(std::size_t index, F&& f) {
+    return dispatch_from<0, Kinds...>(index, std::forward<F>(f));
+  }
+
+  template <std::size_t I, class K, class... Rest, class F>
+  static decltype(auto) dispatch_from(std::size_t index, F&& f) {
+    if constexpr (sizeof...(Rest) == 0) {
+      return f(std::integral_constant<std::size_t, I>{});
+    } else {
+      if (index == I) return f(std::integral_constant<std::size_t, I>{});
+      return dispatch_from<I + 1, Rest...>(index, std::forward<F>(f));
+    }
+  }
+
+  template <std::size_t I>
+  using Kind = std::tuple_element_t<I, std::tuple<Kinds...>>;
+};
+
+using Kinds = KindTable<ScenarioKinds>;
+
+}  // namespace
+
+std::vector<std::string_view> scenario_kind_names() {
+  std::vector<std::string_view> names;
+  for (std::size_t i = 0; i < Kinds::count; ++i) names.push_back(Kinds::entries()[i].name);
+  return names;
 }
 
 LoadedScenario load_scenario(const std::filesystem::path& file, const std::vector<input::Override>& overrides) {
   auto root = input::Reader::open(file, overrides);
-  LoadedScenario loaded{file, ScenarioKind::damper_rig, rig::RigScenario{}, {}, {}, {}, {}};
+  LoadedScenario loaded{file, {}, {}, {}, {}, {}, {}};
   if (!root.has("kind")) root.error("kind", "missing: expected the scenario kind, e.g. 'kind: damper_rig'");
-  root.choice("kind", loaded.kind,
-              std::array{input::Choice<ScenarioKind>{"damper_rig", ScenarioKind::damper_rig},
-                         input::Choice<ScenarioKind>{"damper_characterization", ScenarioKind::damper_characterization},
-                         input::Choice<ScenarioKind>{"damper_comparison", ScenarioKind::damper_comparison},
-                         input::Choice<ScenarioKind>{"eigen", ScenarioKind::eigen},
-                         input::Choice<ScenarioKind>{"time_domain", ScenarioKind::time_domain},
-                         input::Choice<ScenarioKind>{"curving", ScenarioKind::curving},
-                         input::Choice<ScenarioKind>{"ride", ScenarioKind::ride},
-                         input::Choice<ScenarioKind>{"stability", ScenarioKind::stability},
-                         input::Choice<ScenarioKind>{"comparison", ScenarioKind::hunting_comparison},
-                         input::Choice<ScenarioKind>{"sweep", ScenarioKind::sweep},
-                         input::Choice<ScenarioKind>{"contact", ScenarioKind::contact}});
+  static constexpr auto entries = Kinds::entries();
+  std::size_t entry = 0;
+  root.choice("kind", entry, Kinds::choices());
+  const std::size_t chosen = entries[entry].kind;
+  loaded.kind = std::string(entries[chosen].name);
+  if (entry >= Kinds::count)
+    root.warn("kind", fmt::format("'{}' is the former name of the kind '{}': write 'kind: {}' (the former name is "
+                                  "read for one more release)",
+                                  entries[entry].name, loaded.kind, loaded.kind));
   // every kind: read before the kind's loader, since the sweep loader finishes the root
   auto expectations = read_expectations(root);
   const auto labels = input::read_text_list(root, "labels", file);
   for (const auto& label : labels) loaded.labels.push_back(label.text);
-  switch (loaded.kind) {
-    case ScenarioKind::damper_rig: loaded.scenario = rig::load_rig_scenario(root); break;
-    case ScenarioKind::damper_characterization:
-      loaded.scenario = characterization::load_characterization_scenario(root);
-      break;
-    case ScenarioKind::damper_comparison: loaded.scenario = comparison::load_comparison_scenario(root); break;
-    case ScenarioKind::eigen: loaded.scenario = eigen::load_eigen_scenario(root, file, overrides); break;
-    case ScenarioKind::time_domain:
-      loaded.scenario = time_domain::load_time_domain_scenario(root, file, overrides);
-      break;
-    case ScenarioKind::curving: loaded.scenario = curving::load_curving_scenario(root, file, overrides); break;
-    case ScenarioKind::ride: loaded.scenario = ride::load_ride_scenario(root, file, overrides); break;
-    case ScenarioKind::stability:
-      loaded.scenario = stability::load_stability_scenario(root, file, overrides);
-      break;
-    case ScenarioKind::hunting_comparison:
-      loaded.scenario = hunting_comparison::load_hunting_comparison_scenario(root, file, overrides);
-      break;
-    case ScenarioKind::sweep:
-      loaded.scenario = sweep::load_sweep_scenario(
-          root, file, [](const std::filesystem::path& base, const std::vector<input::Override>& case_overrides) {
-            const LoadedScenario base_case = load_scenario(base, case_overrides);
-            return sweep::BaseCase{base_case.resolved_yaml, scenario_kind_name(base_case.kind),
-                                   summary_keys(base_case)};
-          });
-      break;
-    case ScenarioKind::contact: loaded.scenario = contact::load_contact_setup(root); break;
-  }
-  loaded.expectations = check_expectation_keys(expectations, summary_keys(loaded), scenario_kind_name(loaded.kind));
+  const run::LoadContext context{
+      file, overrides, [](const std::filesystem::path& base, const std::vector<input::Override>& case_overrides) {
+        const LoadedScenario base_case = load_scenario(base, case_overrides);
+        return run::BaseCase{base_case.resolved_yaml, base_case.kind, summary_keys(base_case)};
+      }};
+  Kinds::dispatch(chosen, [&](auto index) {
+    using K = typename Kinds::template Kind<decltype(index)::value>;
+    loaded.scenario.template emplace<decltype(index)::value>(K::load(root, context));
+  });
+  loaded.expectations = check_expectation_keys(expectations, summary_keys(loaded), loaded.kind);
   root.finish();
   loaded.resolved_yaml = labels.empty() ? root.resolved_yaml() : input::with_text_list(root.resolved_yaml(), "labels", labels);
-  if (const auto* s = std::get_if<sweep::SweepScenario>(&loaded.scenario))
-    loaded.resolved_yaml = sweep::resolved_sweep_yaml(loaded.resolved_yaml, *s);
+  Kinds::dispatch(chosen, [&](auto index) {
+    using K = typename Kinds::template Kind<decltype(index)::value>;
+    if constexpr (requires { K::resolved_yaml(loaded.resolved_yaml, std::get<decltype(index)::value>(loaded.scenario)); })
+      loaded.resolved_yaml = K::resolved_yaml(loaded.resolved_yaml, std::get<decltype(index)::value>(loaded.scenario));
+  });
   loaded.warnings = root.warnings();
   return loaded;
+}
+
+std::vector<std::string> summary_keys(const LoadedScenario& loaded) {
+  return Kinds::dispatch(loaded.scenario.index(), [&](auto index) {
+    using K = typename Kinds::template Kind<decltype(index)::value>;
+    return K::summary_keys(std::get<decltype(index)::value>(loaded.scenario));
+  });
+}
+
+run::RunContext run_context(const LoadedScenario& loaded) {
+  run::RunContext context;
+  context.file = loaded.file;
+  context.kind = loaded.kind;
+  context.resolved_yaml = loaded.resolved_yaml;
+  context.expectations = loaded.expectations;
+  return context;
+}
+
+int check_scenario(const LoadedScenario& loaded, const run::RunContext& context) {
+  return Kinds::dispatch(loaded.scenario.index(), [&](auto index) {
+    using K = typename Kinds::template Kind<decltype(index)::value>;
+    return K::check(context, std::get<decltype(index)::value>(loaded.scenario));
+  });
+}
+
+int run_scenario(const LoadedScenario& loaded, const run::RunContext& context) {
+  return Kinds::dispatch(loaded.scenario.index(), [&](auto index) {
+    using K = typename Kinds::template Kind<decltype(index)::value>;
+    return K::run(context, std::get<decltype(index)::value>(loaded.scenario));
+  });
 }
 
 }  // namespace raildyn

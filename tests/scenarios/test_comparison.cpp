@@ -18,7 +18,7 @@
 #include "scenarios/results/result_file.hpp"
 #include "scenarios/registry/scenario_file.hpp"
 
-namespace raildyn::comparison {
+namespace raildyn::damper_comparison {
 namespace {
 
 const std::string kDampers = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/dampers/";
@@ -202,4 +202,4 @@ TEST(Comparison, ShippedMaxwellVsHydraulicFindings) {
 }
 
 }  // namespace
-}  // namespace raildyn::comparison
+}  // namespace raildyn::damper_comparison

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/registry/expectations.hpp"
+#include "scenarios/run/expectations.hpp"
 #include "scenarios/registry/scenario_file.hpp"
 #include "tests/scenarios/cli_harness.hpp"
 #include "tests/scenarios/sweep_test_support.hpp"

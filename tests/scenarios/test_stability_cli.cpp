@@ -88,7 +88,7 @@ TEST_F(HuntingCli, StabilityRunsAndItsSummaryHasExactlyTheKeys) {
 TEST_F(HuntingCli, ComparisonRunsAndItsSummaryHasExactlyTheKeys) {
   const fs::path file =
       yaml("cmp.yaml",
-           "kind: comparison\n"
+           "kind: hunting_comparison\n"
            "vehicle: " RAILDYN_SOURCE_DIR "/scenarios/data/vehicles/hs_emu.yaml\n"
            "vehicle_overrides: {wheel_rail.back_to_back: 1360 mm}\n"
            "variants: maxwell_equivalent maxwell_fitted\n"
@@ -106,7 +106,7 @@ TEST_F(HuntingCli, ComparisonRunsAndItsSummaryHasExactlyTheKeys) {
   EXPECT_TRUE(j["summary"]["maxwell_fitted.yaw_damper_force_peak"].is_number());
   const hid_t h5 = H5Fopen((dir_ / "cmp.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(h5, 0);
-  EXPECT_EQ(test::string_attribute(h5, "scenario_kind"), "comparison");
+  EXPECT_EQ(test::string_attribute(h5, "scenario_kind"), "hunting_comparison");
   EXPECT_GT(H5Lexists(h5, "variants", H5P_DEFAULT), 0);
   H5Fclose(h5);
 }

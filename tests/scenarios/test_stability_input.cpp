@@ -56,11 +56,34 @@ TEST(StabilityInput, UnknownVariantOfTheStabilityKind) {
 }
 
 TEST(StabilityInput, UnknownVariantOfTheComparisonKind) {
-  const std::string e = load_error("comparison.yaml", "kind: comparison\n" + kVehicle +
+  const std::string e = load_error("comparison.yaml", "kind: hunting_comparison\n" + kVehicle +
                                                           "variants: hydraulic maxwell_magic\n"
                                                           "bifurcation: {speeds: [300 km/h]}\n");
   EXPECT_NE(e.find("comparison.yaml:3:"), std::string::npos) << e;
   EXPECT_NE(e.find("variants: unknown variant 'maxwell_magic'"), std::string::npos) << e;
+}
+
+// The kind's former name `comparison` (raildyn 0.1) still loads, as the same kind,
+// with a warning at the `kind:` line that names the current one.
+TEST(StabilityInput, FormerKindNameComparisonLoadsWithAWarning) {
+  const auto dir = temp_dir("former_kind");
+  const auto file = write(dir / "former.yaml", "kind: comparison\n" + kVehicle +
+                                                   "variants: hydraulic maxwell_equivalent\n"
+                                                   "bifurcation: {speeds: [300 km/h]}\n");
+  const LoadedScenario loaded = load_scenario(file, {});
+  EXPECT_EQ(loaded.kind, "hunting_comparison");
+  EXPECT_TRUE(std::holds_alternative<hunting_comparison::HuntingComparisonScenario>(loaded.scenario));
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  const std::string w = loaded.warnings.front().text();
+  EXPECT_NE(w.find("former.yaml:1:"), std::string::npos) << w;
+  EXPECT_NE(w.find("'comparison' is the former name of the kind 'hunting_comparison'"), std::string::npos) << w;
+}
+
+// A misspelt kind gets the nearest name as a suggestion.
+TEST(StabilityInput, UnknownKindSuggestsTheNearestName) {
+  const std::string e = load_error("unknown.yaml", "kind: hunting_comparisn\n" + kVehicle);
+  EXPECT_NE(e.find("unknown.yaml:1:"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'hunting_comparison'?"), std::string::npos) << e;
 }
 
 TEST(StabilityInput, VehicleOverrideOfNoKeyIsReportedAtItsLine) {

@@ -18,7 +18,7 @@
 # speed below 900 km/h (hs_emu_linear_critical_speed.yaml), so the hunting
 # studies use back-to-back 1360 mm: tan(gamma_e) 0.177 at 3 mm (EN 15302
 # Annex B, `raildyn contact scenarios/data/contact/s1002_60e1_1in40.yaml`).
-kind: comparison
+kind: hunting_comparison
 description: hs_emu hydraulic vs Maxwell yaw dampers, full resolution (not run in CI)
 vehicle: ../vehicles/hs_emu.yaml
 vehicle_overrides:

@@ -7,7 +7,7 @@
 
 #include "scenarios/kinds/damper_rig/rig_loader.hpp"
 
-namespace raildyn::comparison {
+namespace raildyn::damper_comparison {
 
 ComparisonScenario load_comparison_scenario(input::Reader& root) {
   ComparisonScenario s;
@@ -42,4 +42,4 @@ ComparisonScenario load_comparison_scenario(input::Reader& root) {
   return s;
 }
 
-}  // namespace raildyn::comparison
+}  // namespace raildyn::damper_comparison

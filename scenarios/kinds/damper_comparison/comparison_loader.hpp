@@ -5,10 +5,10 @@
 #include "scenarios/input/yaml_reader.hpp"
 #include "scenarios/kinds/damper_comparison/comparison_scenario.hpp"
 
-namespace raildyn::comparison {
+namespace raildyn::damper_comparison {
 
 /// Reads every key except `kind` from `root`; errors are recorded in the reader
 /// (reported by root.finish()).
 ComparisonScenario load_comparison_scenario(input::Reader& root);
 
-}  // namespace raildyn::comparison
+}  // namespace raildyn::damper_comparison

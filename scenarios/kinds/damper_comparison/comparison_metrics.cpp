@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace raildyn::comparison {
+namespace raildyn::damper_comparison {
 
 const std::vector<ComparisonField>& comparison_fields() {
   static const std::vector<ComparisonField> fields{
@@ -60,4 +60,4 @@ CaseComparison compare_case(const rig::RigCaseOutcome& reference, const rig::Rig
   return out;
 }
 
-}  // namespace raildyn::comparison
+}  // namespace raildyn::damper_comparison

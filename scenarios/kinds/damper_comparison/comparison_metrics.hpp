@@ -7,7 +7,7 @@
 
 #include "scenarios/kinds/damper_rig/rig_runner.hpp"
 
-namespace raildyn::comparison {
+namespace raildyn::damper_comparison {
 
 /// Candidate against reference over the evaluated window of one case. Relative
 /// errors are (candidate − reference) / reference [-]; NaN where the reference
@@ -46,4 +46,4 @@ double relative_error(double candidate, double reference);
 /// summary is missing or the sample times differ.
 CaseComparison compare_case(const rig::RigCaseOutcome& reference, const rig::RigCaseOutcome& candidate);
 
-}  // namespace raildyn::comparison
+}  // namespace raildyn::damper_comparison

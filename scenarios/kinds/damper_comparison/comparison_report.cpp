@@ -6,7 +6,7 @@
 
 #include "scenarios/kinds/damper_rig/rig_report.hpp"
 
-namespace raildyn::comparison {
+namespace raildyn::damper_comparison {
 namespace {
 
 nlohmann::json number(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
@@ -128,4 +128,4 @@ nlohmann::json comparison_summary(const ComparisonScenario& scenario, const Comp
   return summary;
 }
 
-}  // namespace raildyn::comparison
+}  // namespace raildyn::damper_comparison

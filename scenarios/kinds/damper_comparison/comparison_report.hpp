@@ -9,7 +9,7 @@
 
 #include "scenarios/kinds/damper_comparison/comparison_runner.hpp"
 
-namespace raildyn::comparison {
+namespace raildyn::damper_comparison {
 
 /// The case of a pair where |field| is largest (NaN values skipped).
 struct Worst {
@@ -38,4 +38,4 @@ std::vector<std::string> summary_keys(const ComparisonScenario& scenario);
 /// null for NaN or a case that did not finish.
 nlohmann::json comparison_summary(const ComparisonScenario& scenario, const ComparisonResult& result);
 
-}  // namespace raildyn::comparison
+}  // namespace raildyn::damper_comparison

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace raildyn::comparison {
+namespace raildyn::damper_comparison {
 namespace {
 
 const rig::RigDamperOutcome* find(const rig::RigRunResult& run, const std::string& name) {
@@ -66,4 +66,4 @@ void write_comparison_results(io::ResultFile& file, const ComparisonResult& resu
   }
 }
 
-}  // namespace raildyn::comparison
+}  // namespace raildyn::damper_comparison

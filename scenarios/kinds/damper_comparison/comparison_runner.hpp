@@ -10,7 +10,7 @@
 #include "scenarios/kinds/damper_comparison/comparison_scenario.hpp"
 #include "scenarios/kinds/damper_rig/rig_runner.hpp"
 
-namespace raildyn::comparison {
+namespace raildyn::damper_comparison {
 
 /// One case of one pair.
 struct CaseRow {
@@ -43,4 +43,4 @@ std::vector<PairResult> compare_pairs(const rig::RigRunResult& run, const std::v
 /// attributes and commits the file).
 void write_comparison_results(io::ResultFile& file, const ComparisonResult& result);
 
-}  // namespace raildyn::comparison
+}  // namespace raildyn::damper_comparison

@@ -8,7 +8,7 @@
 
 #include "scenarios/kinds/damper_rig/rig_scenario.hpp"
 
-namespace raildyn::comparison {
+namespace raildyn::damper_comparison {
 
 /// One compared pair, by their names under `dampers:`.
 struct ComparisonPair {
@@ -21,4 +21,4 @@ struct ComparisonScenario {
   std::vector<ComparisonPair> pairs;
 };
 
-}  // namespace raildyn::comparison
+}  // namespace raildyn::damper_comparison

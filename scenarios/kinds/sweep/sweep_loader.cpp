@@ -106,7 +106,7 @@ class CaseErrors {
 
 }  // namespace
 
-SweepScenario load_sweep_scenario(input::Reader& root, const fs::path& file, const BaseLoader& load_base) {
+SweepScenario load_sweep_scenario(input::Reader& root, const fs::path& file, const run::ScenarioLoader& load_base) {
   SweepScenario s;
   std::string description, base;
   root.optional("description", description);
@@ -148,7 +148,7 @@ SweepScenario load_sweep_scenario(input::Reader& root, const fs::path& file, con
       sc.overrides.push_back({s.parameters[i].key, s.parameters[i].values[sc.value_index[i]].text});
     sc.overrides.push_back({"expect", "[]"});
     try {
-      BaseCase loaded = load_base(s.base, sc.overrides);
+      run::BaseCase loaded = load_base(s.base, sc.overrides);
       sc.resolved_input = std::move(loaded.resolved_input);
       sc.kind = std::move(loaded.kind);
       sc.summary_keys = std::move(loaded.summary_keys);  // empty for a kind without a summary: the table has the values only

@@ -5,32 +5,19 @@
 // wrong kind) is reported at the value in the sweep file, naming the key and value.
 
 #include <filesystem>
-#include <functional>
 #include <string>
-#include <vector>
 
 #include "scenarios/input/yaml_reader.hpp"
+#include "scenarios/run/run_context.hpp"
 #include "scenarios/kinds/sweep/sweep_scenario.hpp"
 
 namespace raildyn::sweep {
-
-/// What the sweep needs of its base loaded with one case's overrides.
-struct BaseCase {
-  std::string resolved_input;             ///< the base's input as used, defaults written out
-  std::string kind;                       ///< the base's kind as written after `kind:`
-  std::vector<std::string> summary_keys;  ///< empty for a kind without a summary
-};
-
-/// Loads and validates the base with one case's overrides; throws input::InputError.
-/// The scenario registry supplies it (load_scenario), so this kind does not depend on
-/// the registry that lists it.
-using BaseLoader = std::function<BaseCase(const std::filesystem::path& base, const std::vector<input::Override>&)>;
 
 /// Reads the sweep at `root` (the reader of `file`). Calls root.finish() before it loads
 /// the cases (the sweep file must be valid first), so the caller reads every other root
 /// key before; throws input::InputError with every problem of the cases.
 SweepScenario load_sweep_scenario(input::Reader& root, const std::filesystem::path& file,
-                                  const BaseLoader& load_base);
+                                  const run::ScenarioLoader& load_base);
 
 /// The root's resolved YAML with each parameter's values, which the Reader does not record.
 std::string resolved_sweep_yaml(const std::string& resolved_yaml, const SweepScenario& scenario);

@@ -1,4 +1,4 @@
-#include "scenarios/registry/expectations.hpp"
+#include "scenarios/run/expectations.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
 #pragma once
 // The exit codes of `raildyn`, the same for every subcommand.
 
-namespace raildyn::cli {
+namespace raildyn::run {
 
 inline constexpr int kSuccess = 0;
 inline constexpr int kCheckFailed = 1;    ///< a run finished but failed a check it was asked to make
 inline constexpr int kBadInput = 2;       ///< invalid input: nothing was run, no result file written
 inline constexpr int kSolverFailure = 3;  ///< solver (or, for contact/track, computation) failure: the result file holds the data up to it
 
-}  // namespace raildyn::cli
+}  // namespace raildyn::run

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace raildyn::cli {
+namespace raildyn::run {
 
 /// One child: `raildyn <args>` with stdout and stderr to files (created or truncated).
 struct ChildCommand {
@@ -34,4 +34,4 @@ void run_children(std::size_t count, int jobs, const std::function<ChildCommand(
                   const std::function<void(std::size_t)>& started,
                   const std::function<void(std::size_t, const ChildExit&)>& done);
 
-}  // namespace raildyn::cli
+}  // namespace raildyn::run

@@ -8,6 +8,8 @@
 // gives for that input, by the same code path. The cost, a process start and one
 // more load of the base per case, is milliseconds against cases of seconds.
 
+#include "scenarios/kinds/sweep/sweep_kind.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -17,18 +19,15 @@
 
 #include <fmt/format.h>
 
-#include "scenarios/cli/child_processes.hpp"
-#include "scenarios/cli/exit_codes.hpp"
-#include "scenarios/cli/run_kinds.hpp"
-#include "scenarios/cli/run_support.hpp"
+#include "scenarios/run/child_processes.hpp"
+#include "scenarios/run/run_support.hpp"
+#include "scenarios/kinds/sweep/sweep_loader.hpp"
 #include "scenarios/kinds/sweep/sweep_table.hpp"
 
-namespace raildyn::cli {
+namespace raildyn::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-using sweep::CaseRecord;
-using sweep::SweepCase;
 
 std::string read_file(const fs::path& path) {
   std::ifstream in(path);
@@ -46,15 +45,15 @@ void remove_leftovers(const fs::path& dir, const SweepCase& c) {
   }
 }
 
-ChildCommand case_command(const sweep::SweepScenario& s, const SweepCase& c, const fs::path& dir) {
-  ChildCommand command;
+run::ChildCommand case_command(const SweepScenario& s, const SweepCase& c, const fs::path& dir) {
+  run::ChildCommand command;
   command.args = {"run", s.base.string()};
   for (const auto& o : c.overrides) {
     command.args.push_back("--set");
     command.args.push_back(o.path + "=" + o.value);
   }
-  command.args.insert(command.args.end(), {"--json", "-o", sweep::case_result_path(dir, c).string()});
-  command.stdout_file = sweep::case_record_path(dir, c);
+  command.args.insert(command.args.end(), {"--json", "-o", case_result_path(dir, c).string()});
+  command.stdout_file = case_record_path(dir, c);
   command.stdout_file += fmt::format(".partial-{}", static_cast<long>(getpid()));
   command.stderr_file = dir / (c.name + ".log");
   return command;
@@ -70,28 +69,27 @@ void sweep_progress(std::size_t done, std::size_t total, const std::vector<std::
 
 }  // namespace
 
-int run_sweep(const LoadedScenario& loaded, const sweep::SweepScenario& scenario, const fs::path& output, bool json,
-              int jobs) {
-  const fs::path dir = output.parent_path() / (output.stem().string() + "_cases");
+int Kind::run(const run::RunContext& context, const Scenario& scenario) {
+  const fs::path dir = context.output.parent_path() / (context.output.stem().string() + "_cases");
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) {
     std::cerr << "error: cannot create " << dir.string() << ": " << ec.message() << '\n';
-    return kBadInput;
+    return run::kBadInput;
   }
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::optional<CaseRecord>> records;
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < scenario.cases.size(); ++i) {
-    records.push_back(sweep::read_case_record(dir, scenario.cases[i]));
+    records.push_back(read_case_record(dir, scenario.cases[i]));
     if (!records.back()) pending.push_back(i);
   }
   const std::size_t skipped = scenario.cases.size() - pending.size();
 
   std::vector<std::string> failures, running;
   std::size_t finished = skipped;
-  run_children(
-      pending.size(), jobs,
+  run::run_children(
+      pending.size(), context.jobs,
       [&](std::size_t k) {
         remove_leftovers(dir, scenario.cases[pending[k]]);
         return case_command(scenario, scenario.cases[pending[k]], dir);
@@ -100,19 +98,19 @@ int run_sweep(const LoadedScenario& loaded, const sweep::SweepScenario& scenario
         running.push_back(scenario.cases[pending[k]].name);
         sweep_progress(finished, scenario.cases.size(), running);
       },
-      [&](std::size_t k, const ChildExit& exit) {
+      [&](std::size_t k, const run::ChildExit& exit) {
         const SweepCase& c = scenario.cases[pending[k]];
         std::erase(running, c.name);
         ++finished;
         sweep_progress(finished, scenario.cases.size(), running);
-        const ChildCommand command = case_command(scenario, c, dir);
+        const run::ChildCommand command = case_command(scenario, c, dir);
         // 0: complete; 3: a solver failure, its result file complete with the data up to it
-        if (exit.code == kSuccess || exit.code == kSolverFailure) {
+        if (exit.code == run::kSuccess || exit.code == run::kSolverFailure) {
           try {
             const auto report = nlohmann::json::parse(read_file(command.stdout_file));
-            write_text_file_atomically(sweep::case_record_path(dir, c).string(), sweep::case_record_text(c, report));
+            run::write_text_file_atomically(case_record_path(dir, c).string(), case_record_text(c, report));
             fs::remove(command.stdout_file, ec);
-            records[pending[k]] = sweep::read_case_record(dir, c);
+            records[pending[k]] = read_case_record(dir, c);
             return;
           } catch (const std::exception& e) {
             failures.push_back(fmt::format("{}: unreadable report ({})", c.name, e.what()));
@@ -124,22 +122,22 @@ int run_sweep(const LoadedScenario& loaded, const sweep::SweepScenario& scenario
   if (isatty(STDERR_FILENO)) std::cerr << "\r\033[K" << std::flush;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::optional<FailureReport> failure;
+  std::optional<run::FailureReport> failure;
   for (std::size_t i = 0; i < records.size(); ++i) {
     if (records[i] && records[i]->status == "complete") continue;
     if (!failure)
-      failure = FailureReport{0.0, "sweep", scenario.cases[i].name, "-",
+      failure = run::FailureReport{0.0, "sweep", scenario.cases[i].name, "-",
                               records[i] ? "the case's run stopped at a solver failure (its result file has the data)"
                                          : "the case did not finish; run the sweep again to retry it"};
   }
   for (const auto& f : failures) std::cerr << "raildyn: sweep case " << f << '\n';
 
-  fs::path csv = output;
+  fs::path csv = context.output;
   csv.replace_extension(".csv");
-  const RunReport report{
+  const run::RunReport report{
       [&](io::ResultFile& file) {
-        sweep::write_sweep_results(file, scenario, records);
-        write_text_file_atomically(csv.string(), sweep::sweep_csv(scenario, records));
+        write_sweep_results(file, scenario, records);
+        run::write_text_file_atomically(csv.string(), sweep_csv(scenario, records));
       },
       [&] {
         nlohmann::json cases = nlohmann::json::array();
@@ -151,25 +149,43 @@ int run_sweep(const LoadedScenario& loaded, const sweep::SweepScenario& scenario
           cases.push_back({{"case", c.name},
                            {"status", records[i] ? records[i]->status : "failed"},
                            {"values", std::move(values)},
-                           {"output", sweep::case_result_path(dir, c).string()}});
+                           {"output", case_result_path(dir, c).string()}});
         }
         return nlohmann::json{{"cases", std::move(cases)},
                               {"ran", scenario.cases.size() - skipped},
                               {"skipped", skipped},
-                              {"jobs", jobs},
+                              {"jobs", context.jobs},
                               {"wall_time", wall},
                               {"csv", csv.string()},
-                              {"summary", sweep::sweep_summary(scenario, records)}};
+                              {"summary", sweep_summary(scenario, records)}};
       },
       [&] {
         return fmt::format("raildyn {}: {} (sweep of {}, {}), {} case(s): ran {}, skipped {} already finished, "
                            "{:.3g} s wall on -j {}\n",
-                           RAILDYN_VERSION, loaded.file.string(), scenario.base.string(),
-                           scenario.mode == sweep::SweepMode::grid ? "grid" : "list", scenario.cases.size(),
-                           scenario.cases.size() - skipped, skipped, wall, jobs) +
-               sweep::format_sweep_table(scenario, records) + "table: " + csv.string() + "\n";
+                           run::version(), context.file.string(), scenario.base.string(),
+                           scenario.mode == SweepMode::grid ? "grid" : "list", scenario.cases.size(),
+                           scenario.cases.size() - skipped, skipped, wall, context.jobs) +
+               format_sweep_table(scenario, records) + "table: " + csv.string() + "\n";
       }};
-  return finish_run(loaded, output, failure, report, json);
+  return run::finish_run(context, failure, report);
 }
 
-}  // namespace raildyn::cli
+
+Kind::Scenario Kind::load(input::Reader& root, const run::LoadContext& context) {
+  return load_sweep_scenario(root, context.file, context.load_other);
+}
+
+std::string Kind::resolved_yaml(const std::string& root_yaml, const Scenario& scenario) {
+  return resolved_sweep_yaml(root_yaml, scenario);
+}
+
+std::vector<std::string> Kind::summary_keys(const Scenario& scenario) { return sweep::summary_keys(scenario); }
+
+int Kind::check(const run::RunContext& context, const Scenario& sw) {
+  std::cout << fmt::format("{}: valid sweep of {} ({}): {} case(s), {} parameter(s)\n", context.file.string(),
+                           sw.base.string(), sw.cases.empty() ? "-" : sw.cases.front().kind, sw.cases.size(),
+                           sw.parameters.size());
+  return run::kSuccess;
+}
+
+}  // namespace raildyn::sweep

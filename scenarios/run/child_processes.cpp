@@ -1,4 +1,4 @@
-#include "scenarios/cli/child_processes.hpp"
+#include "scenarios/run/child_processes.hpp"
 
 #include <fcntl.h>
 #include <sys/prctl.h>
@@ -13,7 +13,7 @@
 
 #include <fmt/format.h>
 
-namespace raildyn::cli {
+namespace raildyn::run {
 namespace {
 
 // Forks and execs /proc/self/exe; returns the child's pid, or -1 with `error` set.
@@ -90,4 +90,4 @@ void run_children(std::size_t count, int jobs, const std::function<ChildCommand(
   }
 }
 
-}  // namespace raildyn::cli
+}  // namespace raildyn::run

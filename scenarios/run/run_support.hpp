@@ -1,31 +1,29 @@
 #pragma once
-// What every scenario kind's `run` shares: progress on a terminal, the root
-// attributes of the result file, one-line damper descriptions.
+// What every scenario kind's `run` shares: progress on a terminal,
+// the root attributes of the result file, the JSON run fields, failure reports and
+// the expectations of an `expect:` block.
 
 #include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
-#include <vector>
 
-#include "scenarios/input/damper_loader.hpp"
-#include "scenarios/results/result_file.hpp"
-#include "scenarios/kinds/damper_rig/rig_runner.hpp"
-#include "scenarios/kinds/damper_rig/rig_scenario.hpp"
 #include <nlohmann/json.hpp>
 
-#include "scenarios/registry/scenario_file.hpp"
+#include "scenarios/results/result_file.hpp"
+#include "scenarios/run/exit_codes.hpp"
+#include "scenarios/run/run_context.hpp"
 
-namespace raildyn::cli {
+namespace raildyn::run {
+
+/// The version of this build, e.g. "0.1.0".
+const char* version();
 
 /// "[i/n] damper case" on stderr when it is a terminal; nothing otherwise.
 void progress_line(const std::string& damper, const std::string& name, std::size_t index, std::size_t count);
 /// Clears the progress line.
 void end_progress();
-
-/// One line a damper engineer recognises the damper by.
-std::string describe_damper(const input::DamperParams& params);
 
 /// Where a run stopped early.
 struct FailureReport {
@@ -38,7 +36,7 @@ struct FailureReport {
 
 /// raildyn_version, scenario_kind, scenario_file, status, resolved_input and,
 /// with a failure, failure_time/_element/_case/_state/_reason.
-void write_root_attributes(io::ResultFile& file, const LoadedScenario& loaded,
+void write_root_attributes(io::ResultFile& file, const RunContext& context,
                            const std::optional<FailureReport>& failure);
 
 /// raildyn_version, scenario_kind, scenario_file, status and resolved_input, for any
@@ -47,14 +45,13 @@ void write_root_attributes(io::ResultFile& file, const std::string& kind, const 
                            const std::string& status, const std::string& resolved_yaml);
 
 /// The same for the JSON summary.
-void add_run_fields(nlohmann::json& report, const LoadedScenario& loaded, const std::string& output,
-                    const std::optional<FailureReport>& failure);
+void add_run_fields(nlohmann::json& report, const RunContext& context, const std::optional<FailureReport>& failure);
 
 /// "raildyn: solver failure in ... at t = ..., state ...: reason" on stderr.
 void print_failure(const FailureReport& failure);
 
-/// The failure of a rig run, as reported.
-std::optional<FailureReport> rig_failure_report(const std::optional<rig::RigRunFailure>& failure);
+/// "error: <file>: <what>" and "raildyn: invalid input, nothing was run" on stderr; returns kBadInput.
+int report_bad_input(const RunContext& context, const std::string& what);
 
 /// How a finished run is reported: what goes into the result file (beyond the
 /// root attributes), the JSON summary and the human summary.
@@ -68,22 +65,17 @@ struct RunReport {
 /// atomically), prints the JSON or the human summary (with the results line),
 /// reports a failure on stderr, and returns kSuccess, kSolverFailure, or
 /// kBadInput when the file cannot be written.
-int finish_run(const LoadedScenario& loaded, const std::filesystem::path& output,
-               const std::optional<FailureReport>& failure, const RunReport& report, bool json);
+int finish_run(const RunContext& context, const std::optional<FailureReport>& failure, const RunReport& report);
 
 /// The scenario's `expect:` block against `report["summary"]`: added to `report` as
 /// "expectations" (none without an expect: block). A failed expectation never changes the
 /// exit code of `raildyn run`: the pinned values hold for the file as written (a `--set`
 /// moves them on purpose); `raildyn regress` is what fails on them.
-void add_expectations(nlohmann::json& report, const LoadedScenario& loaded);
+void add_expectations(nlohmann::json& report, const RunContext& context);
 /// The same as a table with a count line; empty without an expect: block.
-std::string expectations_text(const LoadedScenario& loaded, const nlohmann::json& report);
-
-/// Builds every damper model once: a parameter set a model rejects is bad
-/// input, reported before anything runs. Returns false (after printing) on error.
-bool dampers_are_valid(const LoadedScenario& loaded, const std::vector<rig::NamedDamper>& dampers);
+std::string expectations_text(const RunContext& context, const nlohmann::json& report);
 
 /// Writes text to `path` through a temporary file and a rename, like results.
 void write_text_file_atomically(const std::string& path, const std::string& text);
 
-}  // namespace raildyn::cli
+}  // namespace raildyn::run

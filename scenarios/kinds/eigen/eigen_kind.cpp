@@ -1,0 +1,84 @@
+#include "scenarios/kinds/eigen/eigen_kind.hpp"
+
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "scenarios/run/run_support.hpp"
+#include "scenarios/kinds/eigen/eigen_loader.hpp"
+#include "scenarios/kinds/eigen/eigen_summary.hpp"
+#include "scenarios/kinds/eigen/eigen_report.hpp"
+#include "scenarios/kinds/eigen/eigen_writer.hpp"
+
+namespace raildyn::eigen {
+
+int Kind::run(const run::RunContext& context, const Scenario& scenario) {
+  for (const NamedVehicle& v : scenario.vehicles) {
+    try {
+      const vehicle::VehicleModel model(small_signal_params(v.params));
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "error: " << context.file.string() << ": vehicle " << v.name << ": " << e.what()
+                << "\nraildyn: invalid input, nothing was run\n";
+      return run::kBadInput;
+    }
+  }
+  std::size_t index = 0;
+  const std::size_t count = scenario.vehicles.size() * (scenario.speeds.size() + (scenario.critical_speed ? 1 : 0));
+  const EigenResult result = run_eigen(
+      scenario, [&](const std::string& v, const std::string& what) { run::progress_line(v, what, index++, count); });
+  run::end_progress();
+
+  std::optional<run::FailureReport> failure;
+  if (result.failure)
+    failure = run::FailureReport{0.0, "vehicles/" + result.failure->vehicle,
+                            fmt::format("V = {:.4f} m/s", result.failure->speed), "-", result.failure->reason};
+  try {
+    io::ResultFile file(context.output);
+    run::write_root_attributes(file, context, failure);
+    file.set_attribute("/", "yaw_damper_linearization", describe_linearization(scenario.linearization));
+    write_eigen_results(file, result);
+    file.commit();
+  } catch (const std::exception& e) {
+    std::cerr << "error: cannot write " << context.output.string() << ": " << e.what() << '\n';
+    return run::kBadInput;
+  }
+
+  if (context.json) {
+    nlohmann::json report = eigen_json(scenario, result);
+    run::add_run_fields(report, context, failure);
+    run::add_expectations(report, context);
+    std::cout << report.dump(2) << '\n';
+  } else {
+    std::cout << fmt::format("raildyn {}: {} ({}), {} vehicle(s) x {} speed(s){}\n", run::version(),
+                             context.file.string(), context.kind, scenario.vehicles.size(),
+                             scenario.speeds.size(), scenario.critical_speed ? " + linear critical speed" : "");
+    std::cout << format_eigen_report(scenario, result);
+    std::cout << "results: " << context.output.string() << " (status " << (failure ? "solver_failure" : "complete") << ")\n";
+    std::cout << run::expectations_text(context, eigen_json(scenario, result));
+  }
+  if (failure) {
+    run::print_failure(*failure);
+    return run::kSolverFailure;
+  }
+  return run::kSuccess;
+}
+
+
+Kind::Scenario Kind::load(input::Reader& root, const run::LoadContext& context) {
+  return load_eigen_scenario(root, context.file, context.overrides);
+}
+
+std::vector<std::string> Kind::summary_keys(const Scenario& scenario) { return eigen::summary_keys(scenario); }
+
+int Kind::check(const run::RunContext& context, const Scenario& scenario) {
+  std::cout << fmt::format("{}: valid {} scenario\n", context.file.string(), context.kind);
+  for (const auto& v : scenario.vehicles)
+    std::cout << fmt::format("  vehicle {}: {} bodies, {} force elements, wheelsets {}\n", v.name, v.params.bodies.size(),
+                             v.params.elements.size(), v.params.options.fixed_wheelsets ? "fixed" : "free");
+  std::cout << fmt::format("  {} speed(s); critical speed {}; yaw damper linearization {}\n", scenario.speeds.size(),
+                           scenario.critical_speed ? "on" : "off", describe_linearization(scenario.linearization));
+  return run::kSuccess;
+}
+
+}  // namespace raildyn::eigen

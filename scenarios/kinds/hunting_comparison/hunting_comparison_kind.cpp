@@ -1,0 +1,59 @@
+#include "scenarios/kinds/hunting_comparison/hunting_comparison_kind.hpp"
+
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "scenarios/run/run_support.hpp"
+#include "scenarios/kinds/hunting_comparison/hunting_comparison_loader.hpp"
+#include "scenarios/kinds/stability/stability_kind.hpp"
+#include "scenarios/kinds/hunting_comparison/hunting_comparison_report.hpp"
+#include "scenarios/kinds/hunting_comparison/hunting_comparison_writer.hpp"
+
+namespace raildyn::hunting_comparison {
+
+int Kind::run(const run::RunContext& context, const Scenario& scenario) {
+  for (const Variant& v : scenario.variants)
+    if (!stability::vehicle_is_valid(context, v.vehicle, v.name)) return run::kBadInput;
+  const std::size_t runs = (scenario.linear ? 1 : 0) + (scenario.study.ramp ? 1 : 0) +
+                           (scenario.study.bifurcation ? 2 * scenario.study.bifurcation->speeds.size() : 0);
+  std::size_t index = 0;
+  const HuntingComparisonResult result = run_hunting_comparison(
+      scenario, [&](const std::string& v, const std::string& what) {
+        run::progress_line(v, what, index++, runs * scenario.variants.size());
+      });
+  run::end_progress();
+  std::optional<run::FailureReport> failure;
+  for (const VariantResult& v : result.variants)
+    if (!failure) failure = study_failure_report(v.study.failure, v.name + ": ");
+  const run::RunReport report{
+      [&](io::ResultFile& file) { write_hunting_comparison(file, scenario, result); },
+      [&] { return hunting_comparison_json(scenario, result); },
+      [&] {
+        return fmt::format("raildyn {}: {} ({}), {}, {} yaw-damper variant(s)\n", run::version(),
+                           context.file.string(), context.kind, scenario.vehicle_name,
+                           scenario.variants.size()) +
+               format_hunting_comparison(scenario, result);
+      }};
+  return run::finish_run(context, failure, report);
+}
+
+
+Kind::Scenario Kind::load(input::Reader& root, const run::LoadContext& context) {
+  return load_hunting_comparison_scenario(root, context.file, context.overrides);
+}
+
+std::vector<std::string> Kind::summary_keys(const Scenario& scenario) { return hunting_comparison::summary_keys(scenario); }
+
+int Kind::check(const run::RunContext& context, const Scenario& hc) {
+  std::cout << fmt::format("{}: valid {} scenario\n", context.file.string(), context.kind);
+  for (const auto& v : hc.variants)
+    std::cout << fmt::format("  variant {}: {} bodies, {} force elements\n", v.name, v.vehicle.bodies.size(),
+                             v.vehicle.elements.size());
+  std::cout << fmt::format("  linear critical speed {}; ramp {}; bifurcation at {} speed(s)\n", hc.linear ? "on" : "off",
+                           hc.study.ramp ? fmt::format("{:.1f} s", hc.study.ramp->duration()) : "off",
+                           hc.study.bifurcation ? hc.study.bifurcation->speeds.size() : 0);
+  return run::kSuccess;
+}
+
+}  // namespace raildyn::hunting_comparison

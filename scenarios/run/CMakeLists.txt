@@ -1,0 +1,7 @@
+# What every scenario kind's run shares: load and run contexts, exit codes, result
+# file attributes, failure reports, `expect:` blocks, child processes.
+raildyn_module(raildyn_run
+  SOURCES run_support.cpp expectations.cpp child_processes.cpp
+  DEPENDS raildyn_input raildyn_results
+  PUBLIC_LIBS nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(raildyn_run PRIVATE RAILDYN_VERSION="${PROJECT_VERSION}")
