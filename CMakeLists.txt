@@ -8,11 +8,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RAILDYN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RAILDYN_BUILD_BENCH "Build the benchmark programs" ON)
+option(RAILDYN_WERROR "Treat warnings of our own targets as errors (CI sets it)" OFF)
 
 # Warnings for our own targets only (not for the Debian headers).
 add_library(raildyn_warnings INTERFACE)
 target_compile_options(raildyn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                   -Wno-sign-conversion)
+if(RAILDYN_WERROR)
+  target_compile_options(raildyn_warnings INTERFACE -Werror)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense

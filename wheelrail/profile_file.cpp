@@ -88,7 +88,11 @@ std::unique_ptr<Profile> read_profile_file(const std::string& path,
     std::string a, b, extra;
     cols >> a >> b >> extra;
     if (b.empty() || !extra.empty()) {
-      fail(path, line, "'" + trim(raw) + "': expected two columns (lateral, vertical)");
+      // Appended, not `"'" + trim(raw)`: that trips GCC 12's -Wrestrict false positive (GCC bug 105651).
+      std::string message = "'";
+      message += trim(raw);
+      message += "': expected two columns (lateral, vertical)";
+      fail(path, line, message);
     }
     pts.push_back({parse_number(path, line, a, "lateral") * *fu,
                    parse_number(path, line, b, "vertical") * *fz, line});

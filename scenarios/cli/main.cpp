@@ -1,5 +1,6 @@
 // `raildyn`: the command line of the simulator.
 
+
 #include <CLI/CLI.hpp>
 
 #include "scenarios/cli/commands.hpp"

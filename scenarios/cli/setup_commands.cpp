@@ -1,5 +1,7 @@
 #include "scenarios/cli/setup_commands.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "scenarios/run/run_support.hpp"
 
 namespace raildyn::cli {

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "scenarios/run/exit_codes.hpp"
 #include "scenarios/run/run_support.hpp"

@@ -7,6 +7,7 @@
 #include "scenarios/kinds/damper_characterization/maxwell_fit.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>

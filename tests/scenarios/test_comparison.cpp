@@ -8,6 +8,7 @@
 #include "scenarios/kinds/damper_comparison/comparison_runner.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "scenarios/kinds/damper_characterization/characterization_runner.hpp"
 #include "scenarios/kinds/damper_characterization/maxwell_fit.hpp"

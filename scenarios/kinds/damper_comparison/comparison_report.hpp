@@ -2,10 +2,11 @@
 // The comparison as a person reads it (a table per pair) and as a script reads
 // it (JSON with the same content).
 
+#include <cmath>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "scenarios/kinds/damper_comparison/comparison_runner.hpp"
 

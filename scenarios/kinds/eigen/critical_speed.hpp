@@ -8,16 +8,10 @@
 #include <optional>
 #include <vector>
 
+#include "scenarios/kinds/eigen/eigen_settings.hpp"
 #include "scenarios/kinds/eigen/speed_analysis.hpp"
 
 namespace raildyn::eigen {
-
-struct CriticalSpeedSettings {
-  double speed_min = 10.0;   ///< first speed of the scan [m/s] (>= 1 m/s with free wheelsets)
-  double speed_max = 150.0;  ///< last speed of the scan [m/s] > speed_min
-  double scan_step = 5.0;    ///< scan spacing [m/s] > 0
-  double tolerance = 0.01;   ///< bisection stops when the bracket is narrower [m/s] > 0
-};
 
 struct CriticalSpeedResult {
   /// Empty when every scanned speed is stable, or when speed_min already is unstable.

@@ -1,5 +1,7 @@
 #include "scenarios/kinds/eigen/eigen_runner.hpp"
 
+#include "vehicle/vehicle_model.hpp"
+
 #include <exception>
 
 #include <fmt/format.h>

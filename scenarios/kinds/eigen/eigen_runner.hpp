@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/kinds/eigen/critical_speed.hpp"
 #include "scenarios/kinds/eigen/eigen_scenario.hpp"
 
 namespace raildyn::eigen {

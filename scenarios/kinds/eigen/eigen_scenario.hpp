@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/kinds/eigen/critical_speed.hpp"
-#include "scenarios/kinds/eigen/speed_analysis.hpp"
+#include "scenarios/kinds/eigen/eigen_settings.hpp"
 #include "vehicle/vehicle_params.hpp"
 
 namespace raildyn::eigen {

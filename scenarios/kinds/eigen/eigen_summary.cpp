@@ -1,5 +1,7 @@
 #include "scenarios/kinds/eigen/eigen_summary.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace raildyn::eigen {
 
 std::vector<std::string> summary_keys(const EigenScenario& scenario) {

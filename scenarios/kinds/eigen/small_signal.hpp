@@ -10,14 +10,10 @@
 #include <vector>
 
 #include "damper/maxwell_damper_params.hpp"
+#include "scenarios/kinds/eigen/eigen_settings.hpp"
 #include "vehicle/vehicle_params.hpp"
 
 namespace raildyn::eigen {
-
-enum class YawDamperLinearization {
-  equivalent,      ///< linear Maxwell of the first harmonic at (amplitude, hunting frequency)
-  zero_amplitude,  ///< the damper's own law, differentiated at the equilibrium
-};
 
 /// The bilinear dashpots as linear dashpots on c1 along their axis; in every
 /// hydraulic damper friction off and the check valve closed (its opening range

@@ -6,19 +6,12 @@
 
 #include <vector>
 
+#include "scenarios/kinds/eigen/eigen_settings.hpp"
 #include "scenarios/kinds/eigen/modal_analysis.hpp"
 #include "scenarios/kinds/eigen/small_signal.hpp"
 #include "vehicle/vehicle_params.hpp"
 
 namespace raildyn::eigen {
-
-struct LinearizationSettings {
-  YawDamperLinearization yaw_dampers = YawDamperLinearization::equivalent;
-  double amplitude = 1e-3;              ///< stroke amplitude of the equivalent linearization [m] > 0
-  double frequency_tolerance = 1e-3;    ///< iteration done when the frequency moves less than this fraction [-]
-  int max_iterations = 10;              ///< of the equivalent-damper frequency
-  double step_scale = 1.0;              ///< scales every difference step (linearization.hpp)
-};
 
 struct SpeedAnalysis {
   double speed = 0.0;  ///< V [m/s]

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "scenarios/kinds/eigen/critical_speed.hpp"
+
 namespace raildyn::hunting_comparison {
 
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/kinds/eigen/critical_speed.hpp"
+#include "scenarios/kinds/eigen/eigen_settings.hpp"
 #include "scenarios/kinds/stability/stability_scenario.hpp"
 
 namespace raildyn::hunting_comparison {

@@ -1,6 +1,7 @@
 #include "scenarios/kinds/stability/stability_report.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "scenarios/kinds/time_domain/en14363_report.hpp"
 

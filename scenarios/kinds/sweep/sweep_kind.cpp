@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "scenarios/run/child_processes.hpp"
 #include "scenarios/run/run_support.hpp"

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "scenarios/input/any_quantity.hpp"
 
@@ -124,23 +125,30 @@ void write_sweep_results(io::ResultFile& file, const SweepScenario& scenario,
   }
 }
 
+// Cells are appended as ',' then the text: `"," + std::string` would do the same but
+// trips GCC 12's -Wrestrict false positive (GCC bug 105651) under -O3.
 std::string sweep_csv(const SweepScenario& scenario, const std::vector<std::optional<CaseRecord>>& records) {
   const auto columns = table_columns(scenario);
   std::vector<std::optional<NumericParameter>> numerics;
   std::string out = "case,status";
+  const auto cell = [&out](const std::string& text) {
+    out += ',';
+    out += text;
+  };
   for (const auto& p : scenario.parameters) {
     numerics.push_back(numeric(p));
-    out += "," + csv_cell(numerics.back() ? fmt::format("{} [{}]", p.key, numerics.back()->unit) : p.key);
+    cell(csv_cell(numerics.back() ? fmt::format("{} [{}]", p.key, numerics.back()->unit) : p.key));
   }
-  for (const auto& k : columns) out += "," + csv_cell(k);
+  for (const auto& k : columns) cell(csv_cell(k));
   out += "\n";
   for (std::size_t i = 0; i < scenario.cases.size(); ++i) {
     const SweepCase& c = scenario.cases[i];
-    out += c.name + "," + status_of(records[i]);
+    out += c.name;
+    cell(status_of(records[i]));
     for (std::size_t p = 0; p < scenario.parameters.size(); ++p)
-      out += "," + (numerics[p] ? number_text(numerics[p]->values[c.value_index[p]])
-                                : csv_cell(scenario.parameters[p].values[c.value_index[p]].text));
-    for (const auto& k : columns) out += "," + number_text(value_of(records[i], k));
+      cell(numerics[p] ? number_text(numerics[p]->values[c.value_index[p]])
+                       : csv_cell(scenario.parameters[p].values[c.value_index[p]].text));
+    for (const auto& k : columns) cell(number_text(value_of(records[i], k)));
     out += "\n";
   }
   return out;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "scenarios/results/result_file.hpp"
 #include "scenarios/kinds/time_domain/en14363_evaluation.hpp"

@@ -1,5 +1,7 @@
 #include "scenarios/kinds/time_domain/time_domain_summary.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 
 #include "scenarios/kinds/time_domain/en14363_report.hpp"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "scenarios/kinds/time_domain/en14363_evaluation.hpp"
 #include "scenarios/kinds/time_domain/time_domain_scenario.hpp"
