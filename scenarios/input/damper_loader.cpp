@@ -40,8 +40,8 @@ void check_length_ratio(Reader& r, double diameter, double length) {
   if (diameter <= 0.0) return;  // already reported
   const double ratio = length / diameter;
   if (ratio > kMaxShortLengthRatio) {
-    r.error("length", fmt::format("l/d = {:.4g} is beyond 10: long orifices are out of scope (spec damper.md "
-                                  "section 2); shorten it to <= {} or widen the diameter",
+    r.error("length", fmt::format("l/d = {:.4g} is beyond 10: long orifices are out of scope "
+                                  "(docs/theory/damper.md#flow-number); shorten it to <= {} or widen the diameter",
                                   ratio, format_quantity(kMaxShortLengthRatio * diameter, Kind::length)));
   }
 }
@@ -100,7 +100,7 @@ void read_flow_law(Reader r, d::FlowLawParams& f) {
   r.choice("laminar_law", f.laminar_law, kLaminarLaws);
   if (f.tanh_coefficient > 0.0 && f.tanh_coefficient < kMinTanhCoefficient) {
     r.warn("tanh_coefficient", fmt::format("C_b = {} gives tanh(C_b) < 0.95 at the critical flow number "
-                                           "(spec eq. 8 asks C_b >= 1.832)",
+                                           "(docs/theory/damper.md#thin-bladed-orifices, eq. 8: C_b >= 1.832)",
                                            f.tanh_coefficient));
   }
 }
@@ -157,7 +157,7 @@ void read_reservoir(Reader r, d::ReservoirParams& res, const d::GeometryParams& 
   if (bags <= rod_volume) {
     r.error("bag_precharge_volume",
             fmt::format("the air bags ({} in all) must hold more than the rod volume at mid-stroke, "
-                        "A_r (L_t - W_p)/2 = {} (spec eq. 47)",
+                        "A_r (L_t - W_p)/2 = {} (docs/theory/damper.md#reservoir-and-check-valve, eq. 47)",
                         format_quantity(bags, Kind::volume), format_quantity(rod_volume, Kind::volume)));
   }
 }

@@ -399,8 +399,8 @@ v::VehicleParams load_vehicle_file(const std::filesystem::path& file, std::vecto
 void check_speed_input(Reader& reader, std::string_view key, double speed, const v::VehicleParams& params) {
   if (speed >= v::kMinRollingSpeed || params.options.fixed_wheelsets) return;
   reader.error(key, fmt::format("V = {} with free wheelsets: the creep forces (proportional to 1/V) are undefined "
-                                "below {} (spec vehicle.md section 1); set the vehicle's `options: {{wheelsets: "
-                                "fixed}}` for a run at rest",
+                                "below {} (docs/theory/vehicle.md#wheel-rail-forces); set the vehicle's "
+                                "`options: {{wheelsets: fixed}}` for a run at rest",
                                 format_quantity(speed, Kind::velocity),
                                 format_quantity(v::kMinRollingSpeed, Kind::velocity)));
 }

@@ -319,8 +319,8 @@ TEST_F(DamperFileErrors, NegativeDiameter) {
 TEST_F(DamperFileErrors, LongOrificeIsOutOfScope) {
   EXPECT_EQ(with_line(kOrifice3LengthLine, "  length: 4.4 mm"),
             at(kOrifice3LengthLine, 11) +
-                ": orifice3.length: l/d = 11 is beyond 10: long orifices are out of scope (spec damper.md section "
-                "2); shorten it to <= 0.004 m or widen the diameter");
+                ": orifice3.length: l/d = 11 is beyond 10: long orifices are out of scope "
+                "(docs/theory/damper.md#flow-number); shorten it to <= 0.004 m or widen the diameter");
 }
 
 TEST_F(DamperFileErrors, LengthRatioNearTwoWarns) {
@@ -396,13 +396,14 @@ TEST_F(DamperFileErrors, PhysicsChecks) {
             at(3, 17) + ": geometry.piston_width: the piston (0.3 m) must be narrower than the tube is long (0.26 m)");
   EXPECT_EQ(with_text("type: hydraulic\nreservoir:\n  bag_precharge_volume: 50 cm^3\n"),
             at(3, 25) + ": reservoir.bag_precharge_volume: the air bags (0.0001 m^3 in all) must hold more than the "
-                        "rod volume at mid-stroke, A_r (L_t - W_p)/2 = 0.00010583240251780618 m^3 (spec eq. 47)");
+                        "rod volume at mid-stroke, A_r (L_t - W_p)/2 = 0.00010583240251780618 m^3 "
+                        "(docs/theory/damper.md#reservoir-and-check-valve, eq. 47)");
   EXPECT_EQ(with_text("type: hydraulic\nfluid:\n  viscosity_2: 20 cSt\n"),
             at(3, 16) + ": fluid.viscosity_2: the viscosity must fall as the temperature rises: 1.5e-05 m^2/s at "
                         "313.15 K, 2e-05 m^2/s at 373.15 K");
   EXPECT_EQ(with_text("type: hydraulic\nrelief_valves:\n  base_compression: {length: 40 mm}\n"),
             at(3, 30) + ": relief_valves.base_compression.length: l/d = 13.33 is beyond 10: long orifices are out of "
-                        "scope (spec damper.md section 2); shorten it to <= 0.03 m or widen the diameter");
+                        "scope (docs/theory/damper.md#flow-number); shorten it to <= 0.03 m or widen the diameter");
 }
 
 TEST_F(DamperFileErrors, OddInputGivesInputErrorsNeverACrash) {

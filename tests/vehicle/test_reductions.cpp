@@ -171,7 +171,8 @@ TEST(Reductions, KlingelWavelengthOfARigidBogie) {
   const VehicleModel model(rigid_bogie(cone_wheel_rail(kSlope), a, reduced_options()));
   const Wickens w = wickens_of(model, 1850.0 * 9.81 / 2.0);
   const double klingel = 2 * M_PI * std::sqrt(w.r0 * w.b / w.lambda * (1 + w.f22 * a * a / (w.f11 * w.b * w.b)));
-  std::printf("rigid bogie: f22/f11 = %.4f; spec form (f11 = f22) %.4f m\n", w.f22 / w.f11,
+  std::printf("rigid bogie: f22/f11 = %.4f; f11 = f22 form of docs/theory/vehicle.md#the-linear-wheelset %.4f m\n",
+              w.f22 / w.f11,
               2 * M_PI * std::sqrt(w.r0 * w.b / w.lambda * (1 + a * a / (w.b * w.b))));
   const double measured = measured_wavelength(model, 0, 5.0, 25.0);
   std::printf("rigid bogie: Klingel %.4f m, measured %.4f m\n", klingel, measured);

@@ -141,7 +141,7 @@ MaxwellFit fit_maxwell(const CharacterizationResult& r) {
 std::string fitted_damper_yaml(const MaxwellFit& fit, const std::string& source_damper) {
   const auto& b = fit.params.bilinear;
   std::string header = fmt::format(
-      "# Maxwell element fitted to the characterization of damper '{}' (spec damper.md section 8):\n"
+      "# Maxwell element fitted to the characterization of damper '{}' (docs/theory/damper.md#maxwell-fit):\n"
       "# the bilinear law from the peak force-velocity characteristic (velocity at the peak force),\n"
       "# k_s from the least-squares in-phase compliance 1/k_s = Re(1/K*) of the small-amplitude tests.\n"
       "# c1 = {:.6g} kN*s/m, F_b = {:.6g} kN (v_b = {:.6g} m/s), c2 = {:.6g} kN*s/m, k_s = {:.6g} MN/m.\n"

@@ -81,7 +81,7 @@ EigenScenario load_eigen_scenario(input::Reader& root, const std::filesystem::pa
     for (const NamedVehicle& v : s.vehicles)
       if (s.speeds[i] < vehicle::kMinRollingSpeed && !v.params.options.fixed_wheelsets) {
         root.error("speeds", fmt::format("speeds[{}] = {} with free wheelsets: the creep forces are undefined below "
-                                         "{} (spec vehicle.md section 1); set `wheelsets: fixed`",
+                                         "{} (docs/theory/vehicle.md#wheel-rail-forces); set `wheelsets: fixed`",
                                          i, input::format_quantity(s.speeds[i], Kind::velocity),
                                          input::format_quantity(vehicle::kMinRollingSpeed, Kind::velocity)));
         break;

@@ -40,7 +40,8 @@ vehicle::VehicleParams small_signal_params(const vehicle::VehicleParams& params)
       if (h->flow_law.laminar_law == damper::LaminarLaw::paper_sqrt)
         throw std::invalid_argument("force element '" + e.name +
                                     "': flow_law.laminar_law: paper_sqrt has no derivative at zero flow; eigen "
-                                    "needs laminar_law: linear (spec vehicle.md section 1, rule ii)");
+                                    "needs laminar_law: linear (docs/theory/vehicle.md#linearization, "
+                                    "small-signal laws)");
       h->friction.enabled = false;
       h->check_valve.opening_pressure_difference = kClosedValveRange;
     }
