@@ -1,5 +1,5 @@
-# The hs_emu vehicle's wheel/rail pair (spec vehicle.md section 2): S1002 on 60E1
-# 1:40, gauge 1435 mm, back-to-back 1353 mm, wheel radius 430 mm.
+# The hs_emu vehicle's wheel/rail pair (docs/theory/vehicle.md#shipped-vehicles):
+# S1002 on 60E1 1:40, gauge 1435 mm, back-to-back 1353 mm, wheel radius 430 mm.
 kind: contact
 description: hs_emu, S1002 / 60E1 1:40, gauge 1435 mm, back-to-back 1353 mm, r0 430 mm
 wheelset:

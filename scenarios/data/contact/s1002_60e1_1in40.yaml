@@ -1,5 +1,5 @@
 # S1002 wheels on 60E1 rails inclined 1:40, standard gauge, the UIC back-to-back
-# distance (spec vehicle.md section 3). `raildyn contact` prints tan(gamma_e) at
+# distance (docs/theory/wheelrail.md#profiles). `raildyn contact` prints tan(gamma_e) at
 # 1 to 6 mm and writes the tables; `raildyn plot` draws them.
 kind: contact
 description: S1002 / 60E1 1:40, gauge 1435 mm, back-to-back 1360 mm, r0 460 mm
@@ -16,7 +16,7 @@ track:
 contact:
   roll_in_rolling_radius: true  # the wheelset rolls so that both wheels touch
 lateral_shifts: {first: -15 mm, last: 15 mm, count: 601}
-gauge_deviations: {first: -3 mm, last: 3 mm, count: 13}   # the 2-D table (spec section 1)
+gauge_deviations: {first: -3 mm, last: 3 mm, count: 13}   # the 2-D table (docs/theory/wheelrail.md#gauge-deviation)
 conicity:
   method: annex_b               # EN 15302 Annex B (nonlinear) or annex_c (regression)
   amplitudes: [1 mm, 2 mm, 3 mm, 4 mm, 5 mm, 6 mm]

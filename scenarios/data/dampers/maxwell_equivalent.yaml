@@ -1,8 +1,8 @@
 # Maxwell yaw damper with exactly the vehicle's yaw-damper target
-# (spec/vehicle.md section 2, variant `maxwell_equivalent`): per damper,
+# (docs/theory/vehicle.md#yaw-damper-target, variant `maxwell_equivalent`): per damper,
 # c1 = 750 kN*s/m up to the blow-off at 0.016 m/s (12 kN), then
 # c2 = 40 kN*s/m (15.4 kN at 0.1 m/s), series stiffness 10 MN/m. The model is
-# the Maxwell baseline of spec/damper.md section 8: F = k_s (x - u), with the
+# the Maxwell baseline of docs/theory/damper.md#maxwell-baseline: F = k_s (x - u), with the
 # dashpot elongation rate u' = f^-1(F) (damper/maxwell_damper.hpp).
 #
 # The target is stated as peak forces in a +-5 mm sine test; here it is the
@@ -11,7 +11,7 @@
 # (the `damper_characterization` scenario reports both).
 
 type: maxwell
-series_stiffness: 10 MN/m      # k_s (vehicle.md section 2)
+series_stiffness: 10 MN/m      # k_s (docs/theory/vehicle.md#yaw-damper-target)
 parallel_stiffness: 0 N/m      # k_p: none
 
 dashpot:

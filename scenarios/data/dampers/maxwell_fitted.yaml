@@ -1,4 +1,4 @@
-# Maxwell element fitted to the characterization of damper 'production' (spec damper.md section 8):
+# Maxwell element fitted to the characterization of damper 'production' (docs/theory/damper.md#maxwell-fit):
 # the bilinear law from the peak force-velocity characteristic (velocity at the peak force),
 # k_s from the least-squares in-phase compliance 1/k_s = Re(1/K*) of the small-amplitude tests.
 # c1 = 799.122 kN*s/m, F_b = 11.6827 kN (v_b = 0.0146194 m/s), c2 = 47.333 kN*s/m, k_s = 8.14946 MN/m.

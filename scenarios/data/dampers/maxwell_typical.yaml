@@ -1,15 +1,15 @@
-# Maxwell yaw damper: the literature element of spec/damper.md section 8
+# Maxwell yaw damper: the literature element of docs/theory/damper.md#maxwell-baseline
 # ("Typical yaw damper": a series spring and a bilinear dashpot). It is a
 # value for another vehicle, a much weaker damper than this vehicle's target
-# (spec/vehicle.md section 2: do not compare it with the hydraulic damper as if
+# (docs/theory/vehicle.md#yaw-damper-target: do not compare it with the hydraulic damper as if
 # it were the same; maxwell_equivalent.yaml is the vehicle's own target).
 #
 # The element: F = k_s (x - u) + k_p x, with the dashpot elongation rate
-# u' = f^-1(F_s) (spec section 8; damper/maxwell_damper.hpp). Units are
+# u' = f^-1(F_s) (docs/theory/damper.md#maxwell-baseline; damper/maxwell_damper.hpp). Units are
 # required on every dimensional value; an unknown key is an error.
 
 type: maxwell
-series_stiffness: 10 MN/m      # k_s, end joints and rubber in series (section 8)
+series_stiffness: 10 MN/m      # k_s, end joints and rubber in series (docs/theory/damper.md#maxwell-baseline)
 parallel_stiffness: 0 N/m      # k_p across the element; none in the literature element
 
 dashpot:

@@ -1,4 +1,4 @@
-# Maxwell element fitted to the characterization of damper 'd04' (spec damper.md section 8):
+# Maxwell element fitted to the characterization of damper 'd04' (docs/theory/damper.md#maxwell-fit):
 # the bilinear law from the peak force-velocity characteristic (velocity at the peak force),
 # k_s from the least-squares in-phase compliance 1/k_s = Re(1/K*) of the small-amplitude tests.
 # c1 = 717.534 kN*s/m, F_b = 8.89551 kN (v_b = 0.0123973 m/s), c2 = 2686.22 kN*s/m, k_s = 38.4116 MN/m.

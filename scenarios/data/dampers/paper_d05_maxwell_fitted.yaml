@@ -1,4 +1,4 @@
-# Maxwell element fitted to the characterization of damper 'd05' (spec damper.md section 8):
+# Maxwell element fitted to the characterization of damper 'd05' (docs/theory/damper.md#maxwell-fit):
 # the bilinear law from the peak force-velocity characteristic (velocity at the peak force),
 # k_s from the least-squares in-phase compliance 1/k_s = Re(1/K*) of the small-amplitude tests.
 # c1 = 619.864 kN*s/m, F_b = 8.22506 kN (v_b = 0.0132691 m/s), c2 = 2499.18 kN*s/m, k_s = 35.8 MN/m.

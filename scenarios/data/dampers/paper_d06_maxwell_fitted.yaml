@@ -1,4 +1,4 @@
-# Maxwell element fitted to the characterization of damper 'd06' (spec damper.md section 8):
+# Maxwell element fitted to the characterization of damper 'd06' (docs/theory/damper.md#maxwell-fit):
 # the bilinear law from the peak force-velocity characteristic (velocity at the peak force),
 # k_s from the least-squares in-phase compliance 1/k_s = Re(1/K*) of the small-amplitude tests.
 # c1 = 538.468 kN*s/m, F_b = 7.12815 kN (v_b = 0.0132378 m/s), c2 = 2141.44 kN*s/m, k_s = 32.128 MN/m.

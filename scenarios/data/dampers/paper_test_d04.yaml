@@ -1,10 +1,11 @@
 # Hydraulic yaw damper: the `paper_test` set, the paper's test damper: the
 # `paper` set with orifice3 d = 0.4 mm (as paper_d04.yaml) and the three relief
-# valves on at 25 kN (spec section 6, last row; spec 5.3).
+# valves on at 25 kN (docs/theory/damper.md#parameter-sets, last row;
+# docs/theory/damper.md#relief-valves).
 #
-# Every value is the reconstruction in spec/damper.md section 6 ("Default
-# parameter sets"; the paper's Table 1 is lost, so these are not measured
-# data). Equation numbers (n) are the paper's, as in the spec. Units are
+# Every value is the reconstruction in docs/theory/damper.md#parameter-sets
+# (the paper's Table 1 is lost, so these are not measured data). Equation
+# numbers (n) are the paper's, as in docs/theory/damper.md. Units are
 # required on every dimensional value; pressures are absolute (`bar`, `Pa`,
 # `MPa`) unless written `barg`. Copy this file to make a new damper: a key
 # left out keeps the value shown here, an unknown key is an error.
@@ -12,7 +13,7 @@
 type: hydraulic
 chamber_states: masses        # masses (recommended: mass conserved) | pressures (as the paper)
 
-geometry:                     # spec section 1
+geometry:                     # docs/theory/damper.md#geometry-and-states
   piston_diameter: 60 mm      # D_p
   rod_diameter: 35 mm         # d_r
   tube_length: 260 mm         # L_t, active pressure-tube length
@@ -42,7 +43,7 @@ flow_law:                     # eqs. (7)-(13)
   short_law_switch: 10        # flow number below which the laminar law (12) holds
   laminar_law: linear         # linear (Q ~ dP, default) | paper_sqrt (the paper's wording)
 
-fluid:                        # spec section 3
+fluid:                        # docs/theory/damper.md#oil-and-air
   liquid_density: 870 kg/m^3          # rho_l0 at P_atm
   gas_density: 1.2922 kg/m^3          # rho_g0, air at P_atm and 0 degC
   gas_fraction: 0.1 %                 # X_g0, allowed 0..20 %
@@ -64,7 +65,7 @@ reservoir:                    # eqs. (47)-(50)
   bag_precharge_volume: 150 cm^3      # V_pre per bag at P_atm
   bag_polytropic_index: 1.4   # n_bag
 
-relief_valves:                # spec 5.3; on at 25 kN in `paper_test`
+relief_valves:                # docs/theory/damper.md#relief-valves; on at 25 kN in `paper_test`
   piston_rebound:             # rebound chamber -> compression chamber
     enabled: true
     cracking_force: 25 kN     # mapped to dP_cr = F/A_a
@@ -87,24 +88,24 @@ relief_valves:                # spec 5.3; on at 25 kN in `paper_test`
     diameter: 3 mm
     length: 0.5 mm
 
-friction:                     # spec 5.1, F_f = F_c tanh(v/v_eps); off
+friction:                     # docs/theory/damper.md#friction, F_f = F_c tanh(v/v_eps); off
   enabled: false
   coulomb_force: 200 N        # F_c
   smoothing_velocity: 1 mm/s  # v_eps
 
-leakage:                      # spec 5.2, annular gap past the piston; off
+leakage:                      # docs/theory/damper.md#leakage, annular gap past the piston; off
   enabled: false
   gap: 20 um                  # radial gap h
   eccentricity: 0             # e/h in [0, 1]
 
-end_joints:                   # spec 5.4, rubber joints in series, both ends; off (rigid rig)
+end_joints:                   # docs/theory/damper.md#end-joints, rubber joints in series, both ends; off (rigid rig)
   enabled: false
   stiffness: 10 MN/m          # k_s
   damping: 0 N*s/m            # c_s
   piston_mass: 0 kg           # 0: massless joints; else >= 3 kg
   constraint_time_constant: 0.01 ms   # Baumgarte tau of massless joints with c_s = 0
 
-thermal:                      # spec 5.5
+thermal:                      # docs/theory/damper.md#temperature
   temperature: 20 degC        # oil temperature (initial value with the thermal state)
   enabled: false              # the lumped thermal state m c_p dT/dt = F v - hA (T - T_amb)
   heat_capacity: 2.85 kJ/K    # m c_p

@@ -1,5 +1,6 @@
 # Hydraulic yaw damper: the `production` set, the yaw damper the vehicle uses
-# (spec damper.md section 6, vehicle.md section 2 variant `hydraulic`): the
+# (docs/theory/damper.md#parameter-sets; variant `hydraulic` of
+# docs/theory/vehicle.md#yaw-damper-target): the
 # paper geometry, fluid and reservoir with friction (200 N), massless end joints
 # (10 MN/m, 10 kN*s/m) and the three relief valves on, and its orifices, bleeds and valves
 # calibrated to the vehicle's yaw-damper target: peak force in a +-5 mm sine
@@ -44,7 +45,7 @@
 type: hydraulic
 chamber_states: masses        # masses (recommended: mass conserved) | pressures (as the paper)
 
-geometry:                     # spec section 1
+geometry:                     # docs/theory/damper.md#geometry-and-states
   piston_diameter: 60 mm      # D_p
   rod_diameter: 35 mm         # d_r
   tube_length: 260 mm         # L_t, active pressure-tube length
@@ -74,7 +75,7 @@ flow_law:                     # eqs. (7)-(13)
   short_law_switch: 10        # flow number below which the laminar law (12) holds
   laminar_law: linear         # linear (Q ~ dP, default) | paper_sqrt (the paper's wording)
 
-fluid:                        # spec section 3
+fluid:                        # docs/theory/damper.md#oil-and-air
   liquid_density: 870 kg/m^3          # rho_l0 at P_atm
   gas_density: 1.2922 kg/m^3          # rho_g0, air at P_atm and 0 degC
   gas_fraction: 0.1 %                 # X_g0, allowed 0..20 %
@@ -96,7 +97,7 @@ reservoir:                    # eqs. (47)-(50)
   bag_precharge_volume: 150 cm^3      # V_pre per bag at P_atm
   bag_polytropic_index: 1.4   # n_bag
 
-relief_valves:                # spec 5.3
+relief_valves:                # docs/theory/damper.md#relief-valves
   piston_rebound:             # rebound chamber -> compression chamber: the rebound knee
     enabled: true
     cracking_force: 11.5024 kN                 # calibrated; dP_cr = F/A_a = 61.7 bar
@@ -117,12 +118,12 @@ relief_valves:                # spec 5.3
     diameter: 3 mm
     length: 0.5 mm
 
-friction:                     # spec 5.1, F_f = F_c tanh(v/v_eps)
+friction:                     # docs/theory/damper.md#friction, F_f = F_c tanh(v/v_eps)
   enabled: true
   coulomb_force: 200 N        # F_c
   smoothing_velocity: 1 mm/s  # v_eps
 
-leakage:                      # spec 5.2, annular gap past the piston
+leakage:                      # docs/theory/damper.md#leakage, annular gap past the piston
   enabled: true
   gap: 63.7888 um             # radial gap h, calibrated: the laminar low-speed path of both strokes
   eccentricity: 0             # e/h in [0, 1]
@@ -149,14 +150,14 @@ piston_compression_bleed:     # laminar capillary, compression -> rebound only (
 # bounds dv_p/dF, and x_p dominated the local error of 130 000 of hs_emu's 182 000
 # steps (2.7x the steps, 10x the Jacobians of the Maxwell damper, bench/vehicle_bench).
 # With c_s, v_p solves k_s (x - x_p) + c_s (x' - v_p) = F_hyd + F_f(v_p): slope >= c_s.
-end_joints:                   # spec 5.4, rubber joints in series, both ends, massless
+end_joints:                   # docs/theory/damper.md#end-joints, rubber joints in series, both ends, massless
   enabled: true
   stiffness: 10 MN/m          # k_s
   damping: 10 kN*s/m          # c_s, the rubber's own loss (Kelvin-Voigt, see above)
   piston_mass: 0 kg           # 0: massless joints; else >= 3 kg
   constraint_time_constant: 0.01 ms   # Baumgarte tau of massless joints with c_s = 0
 
-thermal:                      # spec 5.5
+thermal:                      # docs/theory/damper.md#temperature
   temperature: 20 degC        # oil temperature (initial value with the thermal state)
   enabled: false              # the lumped thermal state m c_p dT/dt = F v - hA (T - T_amb)
   heat_capacity: 2.85 kJ/K    # m c_p

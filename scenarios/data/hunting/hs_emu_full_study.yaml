@@ -1,23 +1,27 @@
-# hs_emu hunting with each yaw-damper variant (spec vehicle.md section 5, last
-# point): the same vehicle, perfect tangent track and speeds with the hydraulic
-# production damper and its two Maxwell stand-ins; the nonlinear critical speed
-# by the ramp method is the primary result, the linear one (eigenvalues, the
-# eigen kind's bisection) beside it, with the limit cycles, damper forces and
-# strokes, and the EN 14363:2016 margins of the ramp run.
+# hs_emu hunting with each yaw-damper variant
+# (docs/theory/vehicle.md#yaw-damper-target; the kind: docs/stability.md): the same
+# vehicle, perfect tangent track and speeds with the hydraulic production damper
+# and its two Maxwell stand-ins; the nonlinear critical speed by the ramp method
+# is the primary result, the linear one (eigenvalues, the eigen kind's
+# bisection) beside it, with the limit cycles, damper forces and strokes, and
+# the EN 14363:2016 margins of the ramp run.
 #
 # Full resolution (not run in CI: about 5 min on one core): a slow ramp
-# (0.1 m/s^2, as spec 5 asks of the ramp method), the bifurcation diagram every
-# 25 km/h from 250 to 500 km/h with 10 s settling, and the linear scan in
-# 50 km/h steps to 0.5 km/h. The literature Maxwell (../dampers/maxwell_typical.yaml,
-# a much weaker damper, spec 2) is not in the list: its linear critical speed is
-# 472 km/h, and started at 500 km/h with 3 mm its wheelsets hunt into flange
-# contact and lift a wheel within 1 s (outside the kinematic contact model).
+# (0.1 m/s^2, as docs/theory/vehicle.md#nonlinear-critical-speed asks of the
+# ramp method), the bifurcation diagram every 25 km/h from 250 to 500 km/h with
+# 10 s settling, and the linear scan in 50 km/h steps to 0.5 km/h. The
+# literature Maxwell (../dampers/maxwell_typical.yaml, a much weaker damper,
+# docs/theory/vehicle.md#yaw-damper-target) is not in the list: its linear
+# critical speed is 472 km/h, and started at 500 km/h with 3 mm its wheelsets
+# hunt into flange contact and lift a wheel within 1 s (outside the kinematic
+# contact model).
 #
-# Wheel/rail: the spec's hs_emu pairing (S1002 on 60E1 1:40, back-to-back
-# 1353 mm) has tan(gamma_e) 0.015-0.018 up to 3 mm and no linear critical
-# speed below 900 km/h (hs_emu_linear_critical_speed.yaml), so the hunting
-# studies use back-to-back 1360 mm: tan(gamma_e) 0.177 at 3 mm (EN 15302
-# Annex B, `raildyn contact scenarios/data/contact/s1002_60e1_1in40.yaml`).
+# Wheel/rail: hs_emu's pairing in docs/theory/vehicle.md#shipped-vehicles
+# (S1002 on 60E1 1:40, back-to-back 1353 mm) has tan(gamma_e) 0.015-0.018 up
+# to 3 mm and no linear critical speed below 900 km/h
+# (hs_emu_linear_critical_speed.yaml), so the hunting studies use back-to-back
+# 1360 mm: tan(gamma_e) 0.177 at 3 mm (EN 15302 Annex B,
+# `raildyn contact scenarios/data/contact/s1002_60e1_1in40.yaml`).
 kind: hunting_comparison
 description: hs_emu hydraulic vs Maxwell yaw dampers, full resolution (not run in CI)
 vehicle: ../vehicles/hs_emu.yaml

@@ -1,20 +1,22 @@
-# hs_emu hunting with each yaw-damper variant (spec vehicle.md section 5, last
-# point): the same vehicle, perfect tangent track and speeds with the hydraulic
-# production damper and its two Maxwell stand-ins; the nonlinear critical speed
-# by the ramp method is the primary result, the linear one (eigenvalues, the
-# eigen kind's bisection) beside it, with the limit cycles, damper forces and
-# strokes, and the EN 14363:2016 margins of the ramp run.
+# hs_emu hunting with each yaw-damper variant
+# (docs/theory/vehicle.md#yaw-damper-target; the kind: docs/stability.md): the same
+# vehicle, perfect tangent track and speeds with the hydraulic production damper
+# and its two Maxwell stand-ins; the nonlinear critical speed by the ramp method
+# is the primary result, the linear one (eigenvalues, the eigen kind's
+# bisection) beside it, with the limit cycles, damper forces and strokes, and
+# the EN 14363:2016 margins of the ramp run.
 #
 # Coarse on purpose (the README's main job: a few minutes on 2 cores): a fast
 # ramp (2 m/s^2, so the speed found lags the quasi-static one by a fraction of
 # a hunting period's deceleration), two bifurcation speeds, a linear scan in
 # 100 km/h steps to 5 km/h. hs_emu_full_study.yaml is the full resolution.
 #
-# Wheel/rail: the spec's hs_emu pairing (S1002 on 60E1 1:40, back-to-back
-# 1353 mm) has tan(gamma_e) 0.015-0.018 up to 3 mm and no linear critical
-# speed below 900 km/h (hs_emu_linear_critical_speed.yaml), so the hunting
-# studies use back-to-back 1360 mm: tan(gamma_e) 0.177 at 3 mm (EN 15302
-# Annex B, `raildyn contact scenarios/data/contact/s1002_60e1_1in40.yaml`).
+# Wheel/rail: hs_emu's pairing in docs/theory/vehicle.md#shipped-vehicles
+# (S1002 on 60E1 1:40, back-to-back 1353 mm) has tan(gamma_e) 0.015-0.018 up
+# to 3 mm and no linear critical speed below 900 km/h
+# (hs_emu_linear_critical_speed.yaml), so the hunting studies use back-to-back
+# 1360 mm: tan(gamma_e) 0.177 at 3 mm (EN 15302 Annex B,
+# `raildyn contact scenarios/data/contact/s1002_60e1_1in40.yaml`).
 kind: hunting_comparison
 description: hs_emu hydraulic vs Maxwell yaw dampers, coarse
 vehicle: ../vehicles/hs_emu.yaml

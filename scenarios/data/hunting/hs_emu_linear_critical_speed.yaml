@@ -1,8 +1,9 @@
-# hs_emu on tangent perfect track: eigenvalues at 100 to 400 km/h and the
-# linear critical speed, for each yaw-damper variant (spec vehicle.md sections
-# 1 and 5). The nonlinear yaw dampers are replaced by the linear Maxwell element
-# of their first harmonic at 1 mm stroke amplitude and the frequency of the
-# least stable oscillatory mode (iterated), the spec's default.
+# hs_emu on tangent perfect track: eigenvalues at 100 to 400 km/h and the linear
+# critical speed, for each yaw-damper variant (docs/theory/vehicle.md#linearization,
+# docs/theory/vehicle.md#linear-critical-speed). The nonlinear yaw dampers are
+# replaced by the linear Maxwell element of their first harmonic at 1 mm stroke
+# amplitude and the frequency of the least stable oscillatory mode (iterated), the
+# default.
 kind: eigen
 description: hs_emu linear critical speed, each yaw-damper variant
 vehicle: ../vehicles/hs_emu.yaml

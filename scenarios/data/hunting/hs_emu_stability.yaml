@@ -1,12 +1,14 @@
-# hs_emu with the hydraulic production yaw dampers on perfect tangent track:
-# the nonlinear critical speed by the ramp method (spec vehicle.md section 5
-# (a): start above it with every wheelset 3 mm off centre, decelerate, the speed
-# where the rms wheelset lateral displacement over one hunting period falls
-# below 0.5 mm), the bifurcation diagram at three speeds (section 5 (b)), and
-# the EN 14363:2016 running-stability evaluation of the ramp run.
+# hs_emu with the hydraulic production yaw dampers on perfect tangent track: the
+# nonlinear critical speed by the ramp method
+# (docs/theory/vehicle.md#nonlinear-critical-speed (a): start above it with every
+# wheelset 3 mm off centre, decelerate, the speed where the rms wheelset lateral
+# displacement over one hunting period falls below 0.5 mm), the bifurcation diagram
+# at three speeds ((b) there), and the EN 14363:2016 running-stability evaluation of
+# the ramp run.
 #
-# Wheel/rail: back-to-back 1360 mm instead of the spec's 1353 mm (tan(gamma_e)
-# 0.177 at 3 mm against 0.018: see hs_emu_hydraulic_vs_maxwell.yaml).
+# Wheel/rail: back-to-back 1360 mm instead of the source's 1353 mm (tan(gamma_e)
+# 0.177 at 3 mm against 0.018: see hs_emu_hydraulic_vs_maxwell.yaml and
+# docs/theory/vehicle.md#shipped-vehicles).
 kind: stability
 description: hs_emu hydraulic, ramp method and bifurcation diagram
 vehicle: ../vehicles/hs_emu.yaml

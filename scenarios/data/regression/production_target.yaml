@@ -1,8 +1,9 @@
 # Regression: the production yaw damper's calibration against the vehicle's yaw-damper
-# target (vehicle.md section 2; ../dampers/production.yaml, ../rig/production_target.yaml,
-# whose settings are repeated here). Peak forces of the +-5 mm sine tests at the nominal
-# peak velocities, against the target 750 kN*s/m up to 12 kN, then 40 kN*s/m (the
-# calibration's acceptance is +-25 % at 5 mm/s, +-10 % above; this file pins the values):
+# target (docs/theory/vehicle.md#yaw-damper-target; ../dampers/production.yaml,
+# ../rig/production_target.yaml, whose settings are repeated here). Peak forces of the
+# +-5 mm sine tests at the nominal peak velocities, against the target 750 kN*s/m up to
+# 12 kN, then 40 kN*s/m (the calibration's acceptance is +-25 % at 5 mm/s, +-10 % above;
+# this file pins the values):
 #     5 mm/s  sine_5mm_0.159155Hz   target  3750 N  rebound    3903.9 N (+4.1 %)  compression    4044.4 N (+7.9 %)
 #    10 mm/s  sine_5mm_0.31831Hz    target  7500 N  rebound    7749.0 N (+3.3 %)  compression    7642.1 N (+1.9 %)
 #    16 mm/s  sine_5mm_0.509296Hz   target 12000 N  rebound   11723.2 N (-2.3 %)  compression   11500.3 N (-4.2 %)

@@ -1,7 +1,8 @@
-# EN 13802-style characterization of the vehicle's target yaw damper as a
-# bilinear Maxwell element (spec vehicle.md section 2), with the Maxwell fit:
-# fitting the element's own characterization must give it back (spec damper.md
-# section 8). `raildyn fit` writes the fitted element as a damper file.
+# EN 13802-style characterization of the vehicle's target yaw damper as a bilinear
+# Maxwell element (docs/theory/vehicle.md#yaw-damper-target), with the Maxwell fit:
+# fitting the element's own characterization must give it back
+# (docs/theory/damper.md#maxwell-fit). `raildyn fit` writes the fitted element as a
+# damper file.
 kind: damper_characterization
 dampers:
   maxwell_equivalent: ../dampers/maxwell_equivalent.yaml

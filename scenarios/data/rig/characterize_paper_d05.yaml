@@ -1,5 +1,5 @@
 # EN 13802-style characterization of the paper damper (orifice3 = 0.5 mm) and
-# the Maxwell element fitted to it (spec damper.md section 8): the baseline a
+# the Maxwell element fitted to it (docs/theory/damper.md#maxwell-fit): the baseline a
 # multibody tool would use for this damper.
 kind: damper_characterization
 dampers:

@@ -1,10 +1,11 @@
-# EN 13802-style characterization of the `production` hydraulic yaw damper and
-# the Maxwell element fitted to it (spec damper.md section 8): the source of
-# scenarios/data/dampers/maxwell_fitted.yaml (the vehicle's `maxwell_fitted` variant,
-# vehicle.md section 2). Regenerate it with
+# EN 13802-style characterization of the `production` hydraulic yaw damper and the
+# Maxwell element fitted to it (docs/theory/damper.md#maxwell-fit): the source of
+# scenarios/data/dampers/maxwell_fitted.yaml (the vehicle's `maxwell_fitted`
+# variant, docs/theory/vehicle.md#yaw-damper-target). Regenerate it with
 #   raildyn fit scenarios/data/rig/characterize_production.yaml --fit-output scenarios/data/dampers/maxwell_fitted.yaml
-# The F-v tests span the target's velocities (5 to 100 mm/s, vehicle.md section 2);
-# the dynamic tests are the pinned matrix's small-amplitude cases (damper.md section 7).
+# The F-v tests span the target's velocities (5 to 100 mm/s,
+# docs/theory/vehicle.md#yaw-damper-target); the dynamic tests are the pinned matrix's
+# small-amplitude cases (docs/theory/damper.md#what-the-model-reproduces).
 kind: damper_characterization
 dampers:
   production: ../dampers/production.yaml

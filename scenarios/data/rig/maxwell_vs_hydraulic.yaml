@@ -1,7 +1,8 @@
 # Hydraulic yaw dampers against the Maxwell elements that stand for them
-# (spec damper.md section 8), over the paper's pinned section-4 matrix
-# (damper.md section 7: +-5 mm at 0.2-0.5 Hz, +-10 mm at 0.2/0.4 Hz, 0.5 mm at
-# 2-15 Hz, 1 mm at 2-6 Hz; 4 cycles, the last evaluated, rtol 1e-6):
+# (docs/theory/damper.md#maxwell-fit), over the paper's pinned section-4 matrix
+# (docs/theory/damper.md#what-the-model-reproduces: +-5 mm at 0.2-0.5 Hz, +-10 mm at
+# 0.2/0.4 Hz, 0.5 mm at 2-15 Hz, 1 mm at 2-6 Hz; 4 cycles, the last evaluated,
+# rtol 1e-6):
 # - the paper's three base orifices (0.4/0.5/0.6 mm) against the Maxwell element
 #   fitted to each (characterize_paper_d0X.yaml -> paper_d0X_maxwell_fitted.yaml);
 # - the production damper against maxwell_equivalent (the target law itself) and

@@ -1,5 +1,6 @@
-# The paper's section-4 test matrix (spec damper.md section 7, pinned) on the
-# base-orifice case orifice3 = 0.6 mm: sine excitation, 4 cycles, the last evaluated.
+# The paper's section-4 test matrix
+# (docs/theory/damper.md#what-the-model-reproduces, pinned) on the base-orifice case
+# orifice3 = 0.6 mm: sine excitation, 4 cycles, the last evaluated.
 kind: damper_rig
 description: paper section-4 matrix, orifice3 = 0.6 mm
 dampers:

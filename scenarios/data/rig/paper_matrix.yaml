@@ -1,6 +1,7 @@
-# The default scenario: the paper's section-4 test matrix (spec damper.md
-# section 7, pinned) on the three base orifices side by side, as in the
-# paper's figures 10-15. Sine excitation, 4 cycles, the last evaluated.
+# The default scenario: the paper's section-4 test matrix
+# (docs/theory/damper.md#what-the-model-reproduces, pinned) on the three base
+# orifices side by side, as in the paper's figures 10-15. Sine excitation, 4 cycles,
+# the last evaluated.
 kind: damper_rig
 description: paper section-4 matrix, orifice3 = 0.4 / 0.5 / 0.6 mm
 dampers:

@@ -1,5 +1,6 @@
-# The paper's section-4 test matrix (spec damper.md section 7, pinned) on the
-# paper's test damper: orifice3 = 0.4 mm with the relief valves at 25 kN.
+# The paper's section-4 test matrix
+# (docs/theory/damper.md#what-the-model-reproduces, pinned) on the paper's test
+# damper: orifice3 = 0.4 mm with the relief valves at 25 kN.
 kind: damper_rig
 description: paper section-4 matrix on the test damper (relief valves at 25 kN), orifice3 = 0.4 mm
 dampers:

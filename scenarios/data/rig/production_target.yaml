@@ -1,11 +1,11 @@
-# The yaw-damper target test of spec/vehicle.md section 2 on the `production`
-# damper: +-5 mm sine at the nominal peak velocities v = 2 pi f X of the target,
-# 5, 10, 16, 50 and 100 mm/s (f = 0.159, 0.318, 0.509, 1.592, 3.183 Hz).
-# Target F(v) = 750 kN*s/m * v up to 12 kN at 16 mm/s, then 40 kN*s/m:
-# 3.75, 7.5, 12, 13.36, 15.36 kN (tests/scenarios/test_production_damper.cpp
-# checks the peak forces against it).
+# The yaw-damper target test of docs/theory/vehicle.md#yaw-damper-target on the
+# `production` damper: +-5 mm sine at the nominal peak velocities v = 2 pi f X of
+# the target, 5, 10, 16, 50 and 100 mm/s (f = 0.159, 0.318, 0.509, 1.592, 3.183 Hz).
+# Target F(v) = 750 kN*s/m * v up to 12 kN at 16 mm/s, then 40 kN*s/m: 3.75, 7.5,
+# 12, 13.36, 15.36 kN (tests/scenarios/test_production_damper.cpp checks the peak
+# forces against it).
 kind: damper_rig
-description: production yaw damper, +-5 mm target test (vehicle.md section 2)
+description: production yaw damper, +-5 mm target test (docs/theory/vehicle.md#yaw-damper-target)
 dampers:
   production: ../dampers/production.yaml
 motion:

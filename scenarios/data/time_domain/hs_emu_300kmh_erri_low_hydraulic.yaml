@@ -1,5 +1,5 @@
 # hs_emu at 300 km/h on tangent track with ERRI B176 low-level irregularities
-# (spec vehicle.md section 4), 20 s, yaw dampers: hydraulic. Outputs: body motions,
+# (docs/theory/track.md#erri), 20 s, yaw dampers: hydraulic. Outputs: body motions,
 # carbody floor accelerations above each bogie and at the centre, wheel forces
 # (Q, Y, Y/Q, creep forces and creepages per contact point, ΣY per wheelset)
 # and every damper's force, stroke and states.

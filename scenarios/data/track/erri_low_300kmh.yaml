@@ -1,5 +1,5 @@
 # Straight track with ERRI low-level irregularities for 300 km/h: the default
-# band (spec vehicle.md section 4) is [max(3 m, V/50 Hz), max(150 m, V/0.4 Hz)]
+# band (docs/theory/track.md#wavelength-band) is [max(3 m, V/50 Hz), max(150 m, V/0.4 Hz)]
 # = 3 to 208 m; deterministic amplitudes, so every 1/3-octave band mean matches
 # the spectrum.
 kind: track

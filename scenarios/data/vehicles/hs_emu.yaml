@@ -1,7 +1,7 @@
 # hs_emu: a high-speed trailer car (CRH380A class), two bogies, four wheelsets,
 # four yaw dampers (one per bogie side, longitudinal, bogie frame to carbody).
-# Data: spec/vehicle.md section 2 (from a public parameter file whose comments
-# give the heights); values the spec marks "verify" are marked so here.
+# Data: docs/theory/vehicle.md#shipped-vehicles (from a public parameter file
+# whose comments give the heights); values marked "verify" there are marked so here.
 #
 # Frame T: x forward, y left, z up from the rail-top plane; bogie 1 and
 # wheelset 1 lead. Bodies: carbody, bogie1, ws1, ws2, bogie2, ws3, ws4.
@@ -12,11 +12,11 @@
 name: hs_emu
 
 # The yaw damper of every yaw_damper element, one characteristic for all
-# variants (spec section 2): c1 = 750 kN*s/m to the blow-off at 0.016 m/s
-# (12 kN), then c2 = 40 kN*s/m, series stiffness 10 MN/m.
+# variants (docs/theory/vehicle.md#yaw-damper-target): c1 = 750 kN*s/m to the blow-off
+# at 0.016 m/s (12 kN), then c2 = 40 kN*s/m, series stiffness 10 MN/m.
 yaw_damper: hydraulic
 yaw_damper_variants:
-  hydraulic: ../dampers/production.yaml                  # damper.md `production`, calibrated to the target
+  hydraulic: ../dampers/production.yaml                  # `production` (docs/theory/damper.md#parameter-sets), calibrated to the target
   maxwell_equivalent: ../dampers/maxwell_equivalent.yaml  # bilinear Maxwell with exactly the target
   maxwell_fitted: ../dampers/maxwell_fitted.yaml          # Maxwell fitted to production's characterization
 
@@ -59,8 +59,8 @@ bogie:
     - {name: primary2, type: spring_damper, from: box2_frame, to: box2,
        stiffness: [14.68 MN/m, 6.47 MN/m, 1.176 MN/m]}
     # Primary vertical damper: 13 kN*s/m, then 6.5 kN*s/m. The source's knee
-    # is 0.01 m/s; the spec says "the knee looks low; verify, probably
-    # 0.1 m/s": 0.1 m/s here (verify).
+    # is 0.01 m/s, probably 0.1 m/s (docs/theory/vehicle.md#shipped-vehicles):
+    # 0.1 m/s here (verify).
     - {name: primary_damper1, type: bilinear_damper, from: box1_frame, to: box1, axis: z,
        low_speed_damping: 13 kN*s/m, knee_velocity: 0.1 m/s, high_speed_damping: 6.5 kN*s/m}
     - {name: primary_damper2, type: bilinear_damper, from: box2_frame, to: box2, axis: z,
@@ -83,8 +83,9 @@ wheel_rail:                        # S1002 on 60E1, 1:40, gauge 1435 mm, back-to
   back_to_back: 1353 mm
   gauge: 1435 mm
   inclination: 1/40
-  # Not in section 2: Kalker's creep forces saturated by Shen-Hedrick-Elkins
-  # (spec section 3) at mu = 0.3, the law's default.
+  # Not in the source data (the project's choice): Kalker's creep forces saturated
+  # by Shen-Hedrick-Elkins (docs/theory/wheelrail.md#shen-hedrick-elkins) at
+  # mu = 0.3, the law's default.
   creep_law: {type: shen_hedrick_elkins, friction: 0.3}
 
 options:

@@ -1,13 +1,14 @@
 # manchester_v1: the Manchester Benchmarks Vehicle 1 (Iwnicki 1998), a
-# passenger coach without yaw dampers, as a reference vehicle. Data: spec/
-# vehicle.md section 2; values the spec marks "verify" are marked so here.
+# passenger coach without yaw dampers, as a reference vehicle. Data:
+# docs/theory/vehicle.md#shipped-vehicles; values marked "verify" there are marked so
+# here.
 #
 # Frame T: x forward, y left, z up from the rail-top plane; bogie 1 and
 # wheelset 1 lead. Bodies: carbody, bogie1, ws1, ws2, bogie2, ws3, ws4.
 # Bogie points are written for the left side (y > 0) with x from the bogie
 # centre; each is mirrored to the right (names get _l / _r).
 #
-# Heights the spec does not give: the primary suspension at the axle height
+# Heights not given there: the primary suspension at the axle height
 # (0.46 m, = r0) and the lateral bump stop at the secondary height (0.8275 m).
 
 name: manchester_v1
