@@ -22,3 +22,9 @@ add_test(NAME layers_includes
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.py
                  ${PROJECT_BINARY_DIR}/raildyn_modules.txt ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers_includes PROPERTIES LABELS layers)
+
+# The documentation's links and the code's citations of it (docs/<file>.md#<anchor>) point to existing files
+# and headings.
+add_test(NAME docs_links
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_doc_links.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_links PROPERTIES LABELS layers)
