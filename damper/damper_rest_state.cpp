@@ -1,10 +1,24 @@
-#include "damper/damper_rest_state.hpp"
+// A hydraulic damper at rest, in closed form: with zero stroke rate and every
+// flow zero, the orifices, leakage gap and base valve allow no pressure
+// difference, so both chambers and the reservoir share one pressure P. The
+// damper then carries only its gas-spring push-out F = −(P − P_atm) A_r, which
+// massless or massive end joints carry as k_s (x − x_p) = F. P follows from the
+// fluid mass: M(P) = ρ(P) (V_reb(x_p) + V_com(x_p)) + ρ_res (V_air0 − V_air(P))
+// increases strictly with P (denser oil, smaller air bags, and x_p moving the
+// rod in), so it has one root, found by bisection.
+//
+// This replaces the damper states in the static equilibrium: Newton on the
+// flow equations stalls there, since the square-root orifice laws have no
+// derivative at zero flow.
 
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <string>
 
-namespace raildyn::vehicle {
+#include "damper/hydraulic_damper.hpp"
+
+namespace raildyn::damper {
 
 namespace {
 
@@ -13,17 +27,17 @@ constexpr double kMaxPressure = 1e9;  ///< [Pa], far above any relief valve
 constexpr int kBisections = 200;      ///< more than enough to reach adjacent doubles
 
 /// Writes the rest states at common pressure p [Pa] into z.
-void write_states(const damper::HydraulicDamper& d, const damper::FluidAtTemperature& fluid, double stroke, double p,
+void write_states(const HydraulicDamper& d, const FluidAtTemperature& fluid, double stroke, double p,
                   std::span<double> z) {
-  const damper::HydraulicDamperParams& params = d.params();
+  const HydraulicDamperParams& params = d.params();
   double x_p = stroke;  // rigid joints: the piston follows the mounting stroke
   if (const auto i = d.piston_position_index()) {
     // k_s (x − x_p) = F_hyd = −(P − P_atm) A_r (damper/hydraulic_damper.cpp, force_hydraulic).
-    x_p = stroke + (p - damper::kAtmosphericPressure) * d.rod_area() / params.end_joints.stiffness;
+    x_p = stroke + (p - kAtmosphericPressure) * d.rod_area() / params.end_joints.stiffness;
     z[*i] = x_p;
   }
   if (const auto i = d.piston_velocity_index()) z[*i] = 0.0;
-  if (params.chamber_states == damper::ChamberStates::pressures) {
+  if (params.chamber_states == ChamberStates::pressures) {
     z[0] = z[1] = z[2] = p;
     return;
   }
@@ -38,9 +52,10 @@ void write_states(const damper::HydraulicDamper& d, const damper::FluidAtTempera
 
 }  // namespace
 
-void hydraulic_rest_state(const damper::HydraulicDamper& d, double stroke, double fluid_mass, std::span<double> z) {
+void HydraulicDamper::rest_state(double stroke, double fluid_mass, std::span<double> z) const {
+  const HydraulicDamper& d = *this;
   const auto t = d.temperature_index();
-  const damper::FluidAtTemperature fluid = d.fluid().at(t ? z[*t] : d.params().thermal.temperature);
+  const FluidAtTemperature fluid = d.fluid().at(t ? z[*t] : d.params().thermal.temperature);
   auto excess = [&](double p) {  // M(P) − fluid_mass [kg], increasing in P
     write_states(d, fluid, stroke, p, z);
     return d.total_fluid_mass(z, stroke) - fluid_mass;
@@ -57,4 +72,4 @@ void hydraulic_rest_state(const damper::HydraulicDamper& d, double stroke, doubl
   write_states(d, fluid, stroke, 0.5 * (lo + hi), z);
 }
 
-}  // namespace raildyn::vehicle
+}  // namespace raildyn::damper

@@ -5,7 +5,9 @@
 // same inputs always give the same outputs, so an integrator may call it in
 // any order (finite-difference Jacobians, step retries).
 
+#include <algorithm>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -86,6 +88,24 @@ class ForceElement {
   /// air release off"); empty when the states are valid. Used for the
   /// solver-failure report, never in the hot path.
   virtual std::string domain_error(const StrokeInput& input, std::span<const double> z) const = 0;
+
+  /// The fluid mass [kg] the element's equations conserve (ż keeps it constant to
+  /// round-off) at states `z` and mounting stroke `stroke` [m]; empty when the element
+  /// conserves none. With a conserved mass the states at rest are not an isolated root
+  /// of ż = 0 but a family indexed by the mass: a static equilibrium takes them from
+  /// rest_state() instead of solving for them, and a linearization reports the mass's
+  /// gradient. Default: none (the Maxwell damper).
+  virtual std::optional<double> conserved_fluid_mass(std::span<const double> /*z*/, double /*stroke*/) const {
+    return std::nullopt;
+  }
+  /// Sets `z` to the states at rest (stroke rate 0) at mounting stroke `stroke` [m]
+  /// holding the conserved fluid mass `fluid_mass` [kg] (ignored by an element that
+  /// conserves none); states the rest leaves free (a temperature) keep their value in
+  /// `z`. Throws std::runtime_error when no rest state holds that mass. Default: every
+  /// state 0 (the Maxwell damper: no series-spring force at rest).
+  virtual void rest_state(double /*stroke*/, double /*fluid_mass*/, std::span<double> z) const {
+    std::fill(z.begin(), z.end(), 0.0);
+  }
 };
 
 }  // namespace raildyn::damper

@@ -55,6 +55,18 @@ class HydraulicDamper final : public ForceElement {
   /// Conserved fluid mass [kg]: m_reb + m_com + ρ_res (V_air0 − V_air). In the
   /// pressures mode with rigid joints the chamber volumes need the stroke [m].
   double total_fluid_mass(std::span<const double> z, double stroke = 0.0) const;
+  /// total_fluid_mass(z, stroke).
+  std::optional<double> conserved_fluid_mass(std::span<const double> z, double stroke) const override {
+    return total_fluid_mass(z, stroke);
+  }
+  /// The rest state in closed form (damper/damper_rest_state.cpp): with no flow both
+  /// chambers and the reservoir share one pressure P, the one whose fluid mass
+  /// M(P) = ρ(P) (V_reb(x_p) + V_com(x_p)) + ρ_res (V_air0 − V_air(P)) is `fluid_mass`;
+  /// massive or massless end joints carry the gas-spring push-out, k_s (x − x_p) =
+  /// −(P − P_atm) A_r. A temperature state keeps its value (its rate at rest,
+  /// −hA (T − T_amb)/C, is zero only at the ambient temperature). Throws
+  /// std::runtime_error when no P in [1 Pa, 1 GPa] holds the mass.
+  void rest_state(double stroke, double fluid_mass, std::span<double> z) const override;
   /// ρ_res = ρ(P_air0) at the initial temperature: the reservoir liquid is
   /// incompressible against the air bags [kg/m³].
   double reservoir_density() const { return reservoir_density_; }

@@ -3,20 +3,18 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
-#include "damper/hydraulic_damper.hpp"
-#include "damper/damper_rest_state.hpp"
-#include "vehicle/force_elements/yaw_damper.hpp"
 
 namespace raildyn::vehicle {
 
 namespace {
 
-/// A hydraulic damper whose states are eliminated: set at rest for the current stroke.
+/// An element with a conserved fluid mass (a hydraulic damper), whose states are
+/// eliminated: set at rest for the current stroke.
 struct RestDamper {
-  const damper::HydraulicDamper* damper;
   std::size_t element;
   double mass;  ///< fluid mass to keep [kg]
 };
@@ -31,18 +29,18 @@ EquilibriumResult static_equilibrium(const VehicleModel& model, const Operating&
   Workspace ws = model.make_workspace();
   std::vector<double> y_dot(model.size());
 
-  // The hydraulic dampers and their fluid masses in y0; every other state is a Newton unknown.
+  // The elements with a conserved fluid mass (hydraulic dampers) and their masses in y0;
+  // every other state is a Newton unknown.
   model.rhs(op, y, y_dot, ws);  // element strokes of y0 (computed even where a state is invalid)
   std::vector<RestDamper> rest;
   std::vector<std::size_t> unknowns;  // indices into y
   for (std::size_t i = 0; i < nq; ++i) unknowns.push_back(i);
   for (std::size_t e = 0; e < model.elements().size(); ++e) {
     const StateBlock& blk = model.element_blocks()[e];
-    const auto* yd = dynamic_cast<const YawDamper*>(&model.element(e));
-    const auto* h = yd ? dynamic_cast<const damper::HydraulicDamper*>(&yd->model()) : nullptr;
-    if (h != nullptr) {
-      rest.push_back({h, e, h->total_fluid_mass(std::span<const double>(y).subspan(blk.z_begin, blk.z_count),
-                                                ws.elements[e].stroke)});
+    const std::optional<double> mass = model.element(e).conserved_fluid_mass(
+        std::span<const double>(y).subspan(blk.z_begin, blk.z_count), ws.elements[e].stroke);
+    if (mass) {
+      rest.push_back({e, *mass});
       continue;
     }
     for (std::size_t k = 0; k < blk.z_count; ++k) unknowns.push_back(blk.z_begin + k);
@@ -58,8 +56,8 @@ EquilibriumResult static_equilibrium(const VehicleModel& model, const Operating&
       model.rhs(op, y, y_dot, ws);
       for (const RestDamper& d : rest) {
         const StateBlock& blk = model.element_blocks()[d.element];
-        hydraulic_rest_state(*d.damper, ws.elements[d.element].stroke, d.mass,
-                             std::span<double>(y).subspan(blk.z_begin, blk.z_count));
+        model.element(d.element).rest_state(ws.elements[d.element].stroke, d.mass,
+                                            std::span<double>(y).subspan(blk.z_begin, blk.z_count));
       }
     }
     if (!model.rhs(op, y, y_dot, ws)) throw std::runtime_error("static equilibrium: " + model.domain_error(op, y));

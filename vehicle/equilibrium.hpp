@@ -1,10 +1,11 @@
 #pragma once
 // Static equilibrium on the track before a run: v = 0, and q, z such that
 // v̇ = 0 and ż = 0, with each hydraulic damper's fluid mass held at its value
-// in the initial state. The hydraulic dampers' states are not Newton unknowns:
+// in the initial state. The states of an element with a conserved fluid mass
+// (Element::conserved_fluid_mass: the hydraulic dampers) are not Newton unknowns:
 // at every residual they are set at rest in closed form for the current stroke
-// (damper_rest_state.hpp: one pressure throughout, the gas-spring push-out,
-// the fluid mass kept), which holds ż = 0 for them by construction. Newton on
+// (Element::rest_state; damper/damper_rest_state.cpp: one pressure throughout, the
+// gas-spring push-out, the fluid mass kept), which holds ż = 0 for them by construction. Newton on
 // the body coordinates and the other element states (e.g. Maxwell dashpots),
 // forward-difference Jacobian, least-squares steps.
 

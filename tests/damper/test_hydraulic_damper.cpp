@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -621,6 +622,28 @@ TEST(HydraulicDamper, InvalidParametersNameTheFieldAndValue) {
   HydraulicDamperParams small_bags;
   small_bags.reservoir.bag_precharge_volume = 50e-6;
   EXPECT_NE(message(small_bags).find("reservoir.bag_precharge_volume"), std::string::npos);
+}
+
+// Through the ForceElement interface: the conserved fluid mass is total_fluid_mass, and
+// the rest state holds it (what the static equilibrium uses instead of a downcast).
+TEST(HydraulicDamper, ConservedFluidMassAndRestStateThroughTheInterface) {
+  for (const ChamberStates mode : {ChamberStates::masses, ChamberStates::pressures}) {
+    HydraulicDamperParams p;
+    p.chamber_states = mode;
+    const HydraulicDamper d(p);
+    const ForceElement& element = d;
+    std::vector<double> z(d.num_states()), z_dot(d.num_states());
+    d.initial_state(z);
+    const std::optional<double> mass = element.conserved_fluid_mass(z, 0.0);
+    ASSERT_TRUE(mass.has_value());
+    EXPECT_EQ(*mass, d.total_fluid_mass(z, 0.0));
+    const double stroke = -0.015;
+    element.rest_state(stroke, *mass, z);
+    EXPECT_NEAR(d.total_fluid_mass(z, stroke), *mass, 1e-14 * *mass);
+    ASSERT_TRUE(d.evaluate({0.0, stroke, 0.0}, z, z_dot).valid);
+    const std::vector<StateInfo> info = d.state_info();
+    for (std::size_t i = 0; i < z.size(); ++i) EXPECT_LT(std::abs(z_dot[i]) / info[i].typical_magnitude, 1e-9);
+  }
 }
 
 }  // namespace

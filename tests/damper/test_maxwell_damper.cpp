@@ -155,5 +155,20 @@ TEST(MaxwellDamper, StateEquationIsTheSeriesSpringDrivenByTheStrokeRate) {
   EXPECT_FALSE(element.domain_error({0.0, 0.0, 0.0}, z).empty());
 }
 
+// Through the ForceElement interface (what the static equilibrium and the linearization
+// use): no conserved quantity, and the rest state F_s = 0 has ż = 0 at zero stroke rate.
+TEST(MaxwellDamper, ConservesNothingAndRestsAtZeroSpringForce) {
+  MaxwellDamperParams p;
+  p.parallel_stiffness = 1e5;
+  const MaxwellDamper d(p);
+  const ForceElement& element = d;
+  std::vector<double> z{123.0}, z_dot(1);
+  EXPECT_FALSE(element.conserved_fluid_mass(z, 0.01).has_value());
+  element.rest_state(0.01, 0.0, z);
+  EXPECT_EQ(z[0], 0.0);
+  ASSERT_TRUE(element.evaluate({0.0, 0.01, 0.0}, z, z_dot).valid);
+  EXPECT_EQ(z_dot[0], 0.0);
+}
+
 }  // namespace
 }  // namespace raildyn::damper

@@ -1,6 +1,6 @@
 // Static equilibrium with hydraulic yaw dampers (docs/theory/vehicle.md#static-equilibrium:
 // "no drift on a perfect track, keeping each hydraulic damper's fluid mass").
-// The dampers' states are set at rest in closed form (damper/damper_rest_state.hpp).
+// The dampers' states are set at rest in closed form (HydraulicDamper::rest_state, damper/damper_rest_state.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,9 +12,7 @@
 #include "helpers.hpp"
 #include "scenarios/input/vehicle_loader.hpp"
 #include "scenarios/sim/cvode_integrator.hpp"
-#include "damper/damper_rest_state.hpp"
 #include "vehicle/equilibrium.hpp"
-#include "vehicle/force_elements/yaw_damper.hpp"
 
 using namespace raildyn;
 using namespace raildyn::vehicle;
@@ -24,22 +22,18 @@ namespace {
 
 const std::string kVehicles = std::string(RAILDYN_SOURCE_DIR) + "/scenarios/data/vehicles/";
 
-const damper::HydraulicDamper* hydraulic(const VehicleModel& m, std::size_t e) {
-  const auto* yd = dynamic_cast<const YawDamper*>(&m.element(e));
-  return yd ? dynamic_cast<const damper::HydraulicDamper*>(&yd->model()) : nullptr;
-}
-
 /// Fluid mass of every hydraulic damper in y [kg] (strokes from an rhs evaluation at op).
 std::vector<double> fluid_masses(const VehicleModel& m, const Operating& op, const std::vector<double>& y) {
   Workspace ws = m.make_workspace();
   std::vector<double> y_dot(m.size());
   m.rhs(op, y, y_dot, ws);
   std::vector<double> out;
-  for (std::size_t e = 0; e < m.elements().size(); ++e)
-    if (const auto* h = hydraulic(m, e)) {
-      const StateBlock& b = m.element_blocks()[e];
-      out.push_back(h->total_fluid_mass(std::span<const double>(y).subspan(b.z_begin, b.z_count), ws.elements[e].stroke));
-    }
+  for (std::size_t e = 0; e < m.elements().size(); ++e) {
+    const StateBlock& b = m.element_blocks()[e];
+    if (const auto mass = m.element(e).conserved_fluid_mass(std::span<const double>(y).subspan(b.z_begin, b.z_count),
+                                                              ws.elements[e].stroke))
+      out.push_back(*mass);
+  }
   return out;
 }
 
@@ -59,7 +53,7 @@ TEST(HydraulicEquilibrium, RestStateHasNoFlowAndKeepsTheFluidMass) {
   d.initial_state(z);
   const double mass = d.total_fluid_mass(z, 0.0);
   const double stroke = 0.020;
-  hydraulic_rest_state(d, stroke, mass, z);
+  d.rest_state(stroke, mass, z);
   EXPECT_NEAR(d.total_fluid_mass(z, stroke), mass, 1e-14 * mass);  // the mass kept, to round-off
   const damper::ElementOutput out = d.evaluate({0.0, stroke, 0.0}, z, z_dot);
   ASSERT_TRUE(out.valid);

@@ -4,6 +4,7 @@
 // and ż. Const and stateless between calls, like damper::ForceElement.
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -48,6 +49,18 @@ class Element {
   virtual std::string domain_error(double /*t*/, const PointMotion& /*i*/, const PointMotion& /*j*/,
                                    std::span<const double> /*z*/) const {
     return {};
+  }
+  /// The fluid mass [kg] the element's states conserve at its stroke `stroke` [m]
+  /// (ElementLoad::stroke); empty when they conserve none
+  /// (damper::ForceElement::conserved_fluid_mass).
+  virtual std::optional<double> conserved_fluid_mass(std::span<const double> /*z*/, double /*stroke*/) const {
+    return std::nullopt;
+  }
+  /// Sets `z` to the states at rest at stroke `stroke` [m] holding `fluid_mass` [kg]
+  /// (damper::ForceElement::rest_state); used only for an element with a conserved
+  /// fluid mass. Default: every state 0.
+  virtual void rest_state(double /*stroke*/, double /*fluid_mass*/, std::span<double> z) const {
+    for (double& v : z) v = 0.0;
   }
 };
 

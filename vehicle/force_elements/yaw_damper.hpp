@@ -19,6 +19,12 @@ class YawDamper final : public Element {
                 std::span<double> z_dot, ElementLoad& load) const override;
   std::string domain_error(double t, const PointMotion& i, const PointMotion& j,
                            std::span<const double> z) const override;
+  std::optional<double> conserved_fluid_mass(std::span<const double> z, double stroke) const override {
+    return model_->conserved_fluid_mass(z, stroke);
+  }
+  void rest_state(double stroke, double fluid_mass, std::span<double> z) const override {
+    model_->rest_state(stroke, fluid_mass, z);
+  }
 
   /// Stroke kinematics along the line: stroke = e·(u_j − u_i), rate = e·(v_j − v_i).
   damper::StrokeInput stroke(double t, const PointMotion& i, const PointMotion& j) const;

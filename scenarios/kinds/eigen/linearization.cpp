@@ -1,9 +1,7 @@
 #include "scenarios/kinds/eigen/linearization.hpp"
 
+#include <optional>
 #include <stdexcept>
-
-#include "damper/hydraulic_damper.hpp"
-#include "vehicle/force_elements/yaw_damper.hpp"
 
 namespace raildyn::eigen {
 
@@ -47,30 +45,24 @@ Eigen::MatrixXd jacobian(const vehicle::VehicleModel& model, const vehicle::Oper
 
 ConservedQuantities conserved_quantities(const vehicle::VehicleModel& model, const vehicle::Operating& op,
                                          const std::vector<double>& y0) {
-  struct Mass {
-    const damper::HydraulicDamper* damper;
-    std::size_t element;
-  };
-  std::vector<Mass> masses;
-  ConservedQuantities out;
-  for (std::size_t e = 0; e < model.elements().size(); ++e) {
-    const auto* yd = dynamic_cast<const vehicle::YawDamper*>(&model.element(e));
-    if (yd == nullptr) continue;
-    if (const auto* h = dynamic_cast<const damper::HydraulicDamper*>(&yd->model())) {
-      masses.push_back({h, e});
-      out.names.push_back(model.elements()[e].name + "/fluid_mass");
-    }
-  }
   const std::size_t n = model.size();
-  out.gradient = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(masses.size()));
-  if (masses.empty()) return out;
   vehicle::Workspace ws = model.make_workspace();
   std::vector<double> y = y0, y_dot(n);
-  auto mass_at = [&](const Mass& m) {
-    const vehicle::StateBlock& blk = model.element_blocks()[m.element];
-    return m.damper->total_fluid_mass(std::span<const double>(y).subspan(blk.z_begin, blk.z_count),
-                                      ws.elements[m.element].stroke);
+  auto mass_of = [&](std::size_t element) {  // the element's conserved fluid mass at y, if it has one
+    const vehicle::StateBlock& blk = model.element_blocks()[element];
+    return model.element(element).conserved_fluid_mass(std::span<const double>(y).subspan(blk.z_begin, blk.z_count),
+                                                       ws.elements[element].stroke);
   };
+  std::vector<std::size_t> masses;  // elements with a conserved fluid mass
+  ConservedQuantities out;
+  for (std::size_t e = 0; e < model.elements().size(); ++e) {
+    if (!mass_of(e)) continue;  // whether there is one does not depend on the states
+    masses.push_back(e);
+    out.names.push_back(model.elements()[e].name + "/fluid_mass");
+  }
+  out.gradient = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(masses.size()));
+  if (masses.empty()) return out;
+  auto mass_at = [&](std::size_t element) { return *mass_of(element); };
   std::vector<double> plus(masses.size());
   for (std::size_t k = 0; k < n; ++k) {
     const double h = difference_step(model, k);
