@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace raildyn::damper {
 namespace {
@@ -16,12 +16,11 @@ constexpr double kWaltherOffset = 0.7;       // [cSt], ASTM D341
 constexpr double kCentistokes = 1e-6;        // [m²/s]
 constexpr double kTwentyCelsius = kZeroCelsius + 20.0;  // [K]
 
-[[noreturn]] void reject(std::string_view field, double value, std::string_view expected) {
-  std::ostringstream message;
-  message.precision(6);
-  message << "hydraulic damper parameter fluid." << field << ": expected " << expected << ", got "
-          << value;
-  throw std::invalid_argument(message.str());
+constexpr double kMaxGasFraction = 0.2;      // X_g0: beyond it the oil is a foam, not a dilute gas [-]
+constexpr double kMinPolytropicIndex = 1.0;  // n: isothermal; below it the gas would heat as it expands [-]
+
+void add(ParameterErrors& errors, std::string_view field, std::string message) {
+  errors.emplace_back("hydraulic damper", "fluid." + std::string(field), std::move(message));
 }
 
 double walther_w(double viscosity) {  // log10 log10(ν[cSt] + 0.7)
@@ -35,32 +34,67 @@ double hayward_bulk_modulus_20c(double viscosity_20c) {
   return (1.30 + 0.15 * std::log10(viscosity_20c / kCentistokes)) * 1e5 * kPsi;
 }
 
-Fluid::Fluid(const FluidParams& params) : params_(params) {
-  const FluidParams& p = params_;
-  if (!(p.liquid_density > 0.0)) reject("liquid_density", p.liquid_density, "> 0 kg/m^3");
-  if (!(p.gas_density >= 0.0)) reject("gas_density", p.gas_density, ">= 0 kg/m^3");
-  if (!(p.gas_fraction >= 0.0 && p.gas_fraction < 1.0))
-    reject("gas_fraction", p.gas_fraction, "0 <= X_g0 < 1");
-  if (!(p.gas_polytropic_index > 0.0))
-    reject("gas_polytropic_index", p.gas_polytropic_index, "> 0");
-  if (!(p.vapour_pressure > 0.0)) reject("vapour_pressure", p.vapour_pressure, "> 0 Pa (absolute)");
-  if (!(p.saturation_pressure > p.vapour_pressure))
-    reject("saturation_pressure", p.saturation_pressure,
-           "> vapour_pressure = " + std::to_string(p.vapour_pressure) + " Pa (absolute)");
+void check_fluid(const FluidParams& p, ParameterErrors& errors) {
+  if (!(p.liquid_density > 0.0)) add(errors, "liquid_density", expected_got("> 0 kg/m^3", p.liquid_density, "kg/m^3"));
+  if (!(p.gas_density >= 0.0)) add(errors, "gas_density", expected_got(">= 0 kg/m^3", p.gas_density, "kg/m^3"));
+  if (!(p.gas_fraction >= 0.0 && p.gas_fraction <= kMaxGasFraction))
+    add(errors, "gas_fraction",
+        expected_got("0 <= X_g0 <= 0.2 (a dilute gas in the oil, docs/theory/damper.md#oil-and-air)", p.gas_fraction));
+  if (!(p.gas_polytropic_index >= kMinPolytropicIndex))
+    add(errors, "gas_polytropic_index",
+        expected_got("n >= 1 (1 isothermal, 1.4 adiabatic air)", p.gas_polytropic_index));
+  if (!(p.vapour_pressure > 0.0))
+    add(errors, "vapour_pressure", expected_got("> 0 Pa (absolute)", p.vapour_pressure, "Pa"));
+  else if (!(p.vapour_pressure < p.saturation_pressure))
+    add(errors, "vapour_pressure",
+        expected_got("below fluid.saturation_pressure = " + number(p.saturation_pressure) + " Pa (absolute)",
+                     p.vapour_pressure, "Pa"));
   // Walther needs log10(ν + 0.7 cSt) > 0, i.e. ν > 0.3 cSt.
   const double min_viscosity = (1.0 - kWaltherOffset) * kCentistokes;
-  if (!(p.viscosity_1 > min_viscosity)) reject("viscosity_1", p.viscosity_1, "> 0.3e-6 m^2/s");
-  if (!(p.viscosity_2 > min_viscosity)) reject("viscosity_2", p.viscosity_2, "> 0.3e-6 m^2/s");
-  if (!(p.viscosity_temperature_1 > 0.0))
-    reject("viscosity_temperature_1", p.viscosity_temperature_1, "> 0 K");
-  if (!(p.viscosity_temperature_2 > 0.0 && p.viscosity_temperature_2 != p.viscosity_temperature_1))
-    reject("viscosity_temperature_2", p.viscosity_temperature_2, "> 0 K and != viscosity_temperature_1");
-  if (!(p.gas_viscosity > 0.0)) reject("gas_viscosity", p.gas_viscosity, "> 0 Pa*s");
+  bool walther = true;  // the two points define a Walther line
+  for (const auto& [field, nu] : {std::pair{"viscosity_1", p.viscosity_1}, std::pair{"viscosity_2", p.viscosity_2}}) {
+    if (nu > min_viscosity) continue;
+    add(errors, field,
+        expected_got("> 0.3 cSt = 3e-07 m^2/s, where the viscosity-temperature law (eq. 36, log log(nu + 0.7 cSt)) "
+                     "is defined",
+                     nu, "m^2/s"));
+    walther = false;
+  }
+  if (!(p.viscosity_temperature_1 > 0.0)) {
+    add(errors, "viscosity_temperature_1", expected_got("> 0 K", p.viscosity_temperature_1, "K"));
+    walther = false;
+  }
+  if (!(p.viscosity_temperature_2 > 0.0 && p.viscosity_temperature_2 != p.viscosity_temperature_1)) {
+    add(errors, "viscosity_temperature_2",
+        expected_got("> 0 K and a temperature other than viscosity_temperature_1 = " +
+                         number(p.viscosity_temperature_1) + " K",
+                     p.viscosity_temperature_2, "K"));
+    walther = false;
+  }
+  if (walther) {
+    const double slope = (walther_w(p.viscosity_1) - walther_w(p.viscosity_2)) /
+                         (std::log10(p.viscosity_temperature_2) - std::log10(p.viscosity_temperature_1));
+    if (!(slope > 0.0))
+      add(errors, "viscosity_2",
+          expected_got("a viscosity that falls as the temperature rises (Walther slope > 0) from viscosity_1 = " +
+                           number(p.viscosity_1) + " m^2/s at " + number(p.viscosity_temperature_1) + " K to " +
+                           number(p.viscosity_temperature_2) + " K",
+                       p.viscosity_2, "m^2/s"));
+  }
+  if (!(p.gas_viscosity > 0.0)) add(errors, "gas_viscosity", expected_got("> 0 Pa*s", p.gas_viscosity, "Pa*s"));
   if (p.liquid_bulk_modulus && !(*p.liquid_bulk_modulus > 0.0))
-    reject("liquid_bulk_modulus", *p.liquid_bulk_modulus, "> 0 Pa");
-  if (!std::isfinite(p.hayward_temperature_coefficient))
-    reject("hayward_temperature_coefficient", p.hayward_temperature_coefficient, "a finite 1/K");
+    add(errors, "liquid_bulk_modulus", expected_got("> 0 Pa", *p.liquid_bulk_modulus, "Pa"));
+  if (!(p.hayward_temperature_coefficient >= 0.0) || !std::isfinite(p.hayward_temperature_coefficient))
+    add(errors, "hayward_temperature_coefficient",
+        expected_got("a finite c_T >= 0 1/K (the bulk modulus falls as the temperature rises, eq. 25)",
+                     p.hayward_temperature_coefficient, "1/K"));
+}
 
+Fluid::Fluid(const FluidParams& params) : params_(params) {
+  ParameterErrors errors;
+  check_fluid(params_, errors);
+  if (!errors.empty()) throw errors.front();
+  const FluidParams& p = params_;
   // Eqs. (36)-(37) through the two points.
   const double w1 = walther_w(p.viscosity_1);
   const double w2 = walther_w(p.viscosity_2);
@@ -68,9 +102,6 @@ Fluid::Fluid(const FluidParams& params) : params_(params) {
   const double l2 = std::log10(p.viscosity_temperature_2);
   walther_b_ = (w1 - w2) / (l2 - l1);
   walther_a_ = w1 + walther_b_ * l1;
-  if (!(walther_b_ > 0.0))
-    reject("viscosity_2", p.viscosity_2,
-           "a viscosity that falls with temperature (Walther slope > 0)");
   hayward_modulus_20c_ = hayward_bulk_modulus_20c(liquid_kinematic_viscosity(kTwentyCelsius));
 }
 

@@ -6,6 +6,7 @@
 // damper evaluation with a thermal state pays for them once, not per pressure.
 
 #include "damper/hydraulic_damper_params.hpp"
+#include "damper/parameter_error.hpp"
 
 namespace raildyn::damper {
 
@@ -90,7 +91,7 @@ class FluidAtTemperature {
 /// the Walther (ASTM D341) fit and Hayward's B_l at 20 °C.
 class Fluid {
  public:
-  /// Validates `params`; throws std::invalid_argument naming the field (prefix "fluid.").
+  /// Validates `params` (check_fluid); throws the first ParameterError.
   explicit Fluid(const FluidParams& params);
 
   /// Liquid kinematic viscosity at P_atm by Walther/ASTM D341 (eqs. 36-37) [m²/s]; T [K].
@@ -109,6 +110,13 @@ class Fluid {
   double walther_b_ = 0.0;
   double hayward_modulus_20c_ = 0.0;  // B_l at 20 °C [Pa]
 };
+
+/// Appends an error, its field named "fluid.<field>", for each rule `params` breaks:
+/// densities, the gas fraction 0 <= X_g0 <= 0.2 (a dilute gas, eqs. 17-31), polytropic
+/// index >= 1, 0 < P_vap < P_sat, viscosities above 0.3 cSt (Walther, eq. 36) at two
+/// distinct temperatures and falling with temperature, a positive bulk modulus if given,
+/// a Hayward temperature coefficient >= 0.
+void check_fluid(const FluidParams& params, ParameterErrors& errors);
 
 /// Hayward's liquid bulk modulus at 20 °C (eq. 25 without the temperature factor) [Pa]
 /// from the kinematic viscosity at 20 °C ν20 [m²/s].

@@ -66,98 +66,129 @@ OrificeFlow laminar_bleed_flow(const LaminarBleedParams& bleed, double conductan
   return q;
 }
 
-[[noreturn]] void reject(std::string_view field, double value, std::string_view expected) {
-  std::ostringstream message;
-  message.precision(6);
-  message << "hydraulic damper parameter " << field << ": expected " << expected << ", got "
-          << value;
-  throw std::invalid_argument(message.str());
+void add(ParameterErrors& errors, std::string field, std::string message) {
+  errors.emplace_back("hydraulic damper", std::move(field), std::move(message));
 }
 
-void require_positive(std::string_view field, double value, std::string_view unit) {
-  if (!(value > 0.0) || !std::isfinite(value)) reject(field, value, "> 0 " + std::string(unit));
+void require_positive(ParameterErrors& errors, std::string field, double value, std::string_view unit) {
+  if (!(value > 0.0) || !std::isfinite(value))
+    add(errors, std::move(field), expected_got("> 0 " + std::string(unit), value, unit));
 }
 
-void require_non_negative(std::string_view field, double value, std::string_view unit) {
-  if (!(value >= 0.0) || !std::isfinite(value)) reject(field, value, ">= 0 " + std::string(unit));
+void require_non_negative(ParameterErrors& errors, std::string field, double value, std::string_view unit) {
+  if (!(value >= 0.0) || !std::isfinite(value))
+    add(errors, std::move(field), expected_got(">= 0 " + std::string(unit), value, unit));
 }
 
-void validate_relief(std::string_view name, const ReliefValveParams& valve) {
+void check_relief(ParameterErrors& errors, std::string_view name, const ReliefValveParams& valve) {
+  const std::string prefix = "relief." + std::string(name);
+  // The valve's orifice is hardware whether or not the valve is switched on; its
+  // opening law matters only when it is.
+  check_orifice(OrificeParams{valve.diameter, valve.length, OrificeClass::thin_bladed}, prefix, errors);
   if (!valve.enabled) return;
-  const std::string prefix = "relief." + std::string(name) + ".";
   if (valve.cracking_pressure_difference) {
-    require_positive(prefix + "cracking_pressure_difference", *valve.cracking_pressure_difference,
-                     "Pa");
+    require_positive(errors, prefix + ".cracking_pressure_difference", *valve.cracking_pressure_difference, "Pa");
   } else {
-    require_positive(prefix + "cracking_force", valve.cracking_force, "N");
+    require_positive(errors, prefix + ".cracking_force", valve.cracking_force, "N");
   }
-  require_positive(prefix + "full_open_pressure_rise", valve.full_open_pressure_rise, "Pa");
+  require_positive(errors, prefix + ".full_open_pressure_rise", valve.full_open_pressure_rise, "Pa");
 }
 
-// Checks everything the sub-models (Fluid, Orifice) do not check themselves.
 const HydraulicDamperParams& validated(const HydraulicDamperParams& p) {
+  const ParameterErrors errors = HydraulicDamper::check(p);
+  if (!errors.empty()) throw errors.front();
+  return p;
+}
+
+}  // namespace
+
+ParameterErrors HydraulicDamper::check(const HydraulicDamperParams& p) {
+  ParameterErrors errors;
   const GeometryParams& g = p.geometry;
-  require_positive("geometry.piston_diameter", g.piston_diameter, "m");
-  require_positive("geometry.rod_diameter", g.rod_diameter, "m");
-  if (!(g.rod_diameter < g.piston_diameter))
-    reject("geometry.rod_diameter", g.rod_diameter,
-           "< piston_diameter = " + std::to_string(g.piston_diameter) + " m");
-  require_positive("geometry.piston_width", g.piston_width, "m");
-  if (!(g.tube_length > g.piston_width))
-    reject("geometry.tube_length", g.tube_length,
-           "> piston_width = " + std::to_string(g.piston_width) + " m");
-  require_positive("check_valve.opening_pressure_difference",
-                   p.check_valve.opening_pressure_difference, "Pa");
+  require_positive(errors, "geometry.piston_diameter", g.piston_diameter, "m");
+  require_positive(errors, "geometry.rod_diameter", g.rod_diameter, "m");
+  if (g.rod_diameter > 0.0 && g.piston_diameter > 0.0 && !(g.rod_diameter < g.piston_diameter))
+    add(errors, "geometry.rod_diameter",
+        expected_got("a rod thinner than the piston, < geometry.piston_diameter = " + number(g.piston_diameter) + " m",
+                     g.rod_diameter, "m"));
+  require_positive(errors, "geometry.tube_length", g.tube_length, "m");
+  require_positive(errors, "geometry.piston_width", g.piston_width, "m");
+  if (g.piston_width > 0.0 && g.tube_length > 0.0 && !(g.tube_length > g.piston_width))
+    add(errors, "geometry.piston_width",
+        expected_got("a piston narrower than the tube is long, < geometry.tube_length = " + number(g.tube_length) +
+                         " m",
+                     g.piston_width, "m"));
+  check_orifice(p.orifice1, "orifice1", errors);
+  check_orifice(p.orifice2, "orifice2", errors);
+  check_orifice(p.orifice3, "orifice3", errors);
+  check_orifice(OrificeParams{p.check_valve.diameter, p.check_valve.length, OrificeClass::thin_bladed}, "check_valve",
+                errors);
+  require_positive(errors, "check_valve.opening_pressure_difference", p.check_valve.opening_pressure_difference, "Pa");
+  check_flow_law(p.flow_law, errors);
+  check_fluid(p.fluid, errors);
   if (p.reservoir.bag_count < 1)
-    reject("reservoir.bag_count", p.reservoir.bag_count, ">= 1");
-  require_positive("reservoir.bag_precharge_volume", p.reservoir.bag_precharge_volume, "m^3");
-  require_positive("reservoir.bag_polytropic_index", p.reservoir.bag_polytropic_index, "");
+    add(errors, "reservoir.bag_count", expected_got(">= 1", p.reservoir.bag_count));
+  require_positive(errors, "reservoir.bag_precharge_volume", p.reservoir.bag_precharge_volume, "m^3");
+  if (!(p.reservoir.bag_polytropic_index >= 1.0) || !std::isfinite(p.reservoir.bag_polytropic_index))
+    add(errors, "reservoir.bag_polytropic_index",
+        expected_got("n_bag >= 1 (1 isothermal, 1.4 adiabatic air)", p.reservoir.bag_polytropic_index));
+  // Eq. (47): the rod pushed in to mid-stroke takes its volume from the bags.
   const double rod_area = std::numbers::pi * g.rod_diameter * g.rod_diameter / 4.0;
   const double rod_volume = rod_area * (g.tube_length - g.piston_width) / 2.0;
-  if (!(p.reservoir.bag_count * p.reservoir.bag_precharge_volume > rod_volume))
-    reject("reservoir.bag_precharge_volume", p.reservoir.bag_precharge_volume,
-           "bag_count * bag_precharge_volume > the rod volume pushed in to mid-stroke " +
-               std::to_string(rod_volume) + " m^3 (eq. 47)");
-  validate_relief("piston_rebound", p.relief.piston_rebound);
-  validate_relief("piston_compression", p.relief.piston_compression);
-  validate_relief("base_compression", p.relief.base_compression);
+  const double bags = p.reservoir.bag_count * p.reservoir.bag_precharge_volume;
+  if (p.reservoir.bag_count >= 1 && p.reservoir.bag_precharge_volume > 0.0 && !(bags > rod_volume))
+    add(errors, "reservoir.bag_precharge_volume",
+        expected_got("air bags holding more than the rod volume at mid-stroke, bag_count * bag_precharge_volume > "
+                         "A_r (L_t - W_p)/2 = " + number(rod_volume) + " m^3 (eq. 47); the bags hold " +
+                         number(bags) + " m^3 in all",
+                     p.reservoir.bag_precharge_volume, "m^3"));
+  check_relief(errors, "piston_rebound", p.relief.piston_rebound);
+  check_relief(errors, "piston_compression", p.relief.piston_compression);
+  check_relief(errors, "base_compression", p.relief.base_compression);
   if (p.friction.enabled) {
-    require_non_negative("friction.coulomb_force", p.friction.coulomb_force, "N");
-    require_positive("friction.smoothing_velocity", p.friction.smoothing_velocity, "m/s");
+    require_non_negative(errors, "friction.coulomb_force", p.friction.coulomb_force, "N");
+    require_positive(errors, "friction.smoothing_velocity", p.friction.smoothing_velocity, "m/s");
+  }
+  if (p.leakage.enabled) {
+    require_positive(errors, "leakage.gap", p.leakage.gap, "m");
+    if (!(p.leakage.eccentricity >= 0.0 && p.leakage.eccentricity <= 1.0))
+      add(errors, "leakage.eccentricity", expected_got("0 <= e/h <= 1", p.leakage.eccentricity));
   }
   for (const auto& [name, bleed] : {std::pair{"base_bleed", p.base_bleed},
                                      std::pair{"piston_compression_bleed", p.piston_compression_bleed}}) {
     if (!bleed.enabled) continue;
-    require_positive(std::string(name) + ".diameter", bleed.diameter, "m");
-    require_positive(std::string(name) + ".length", bleed.length, "m");
-    if (bleed.length < 20.0 * bleed.diameter)
-      reject(std::string(name) + ".length", bleed.length,
-             ">= 20 diameters (Hagen-Poiseuille needs fully developed laminar flow)");
-  }
-  if (p.leakage.enabled) {
-    require_positive("leakage.gap", p.leakage.gap, "m");
-    if (!(p.leakage.eccentricity >= 0.0 && p.leakage.eccentricity <= 1.0))
-      reject("leakage.eccentricity", p.leakage.eccentricity, "0 <= e/h <= 1");
+    const std::string prefix(name);
+    require_positive(errors, prefix + ".diameter", bleed.diameter, "m");
+    require_positive(errors, prefix + ".length", bleed.length, "m");
+    if (bleed.length > 0.0 && bleed.diameter > 0.0 && bleed.length < 20.0 * bleed.diameter)
+      add(errors, prefix + ".length",
+          expected_got("at least 20 diameters, " + number(20.0 * bleed.diameter) +
+                           " m (Hagen-Poiseuille needs fully developed laminar flow)",
+                       bleed.length, "m"));
   }
   const EndJointParams& j = p.end_joints;
   if (j.enabled) {
-    require_positive("end_joints.stiffness", j.stiffness, "N/m");
-    require_non_negative("end_joints.damping", j.damping, "N*s/m");
-    require_positive("end_joints.constraint_time_constant", j.constraint_time_constant, "s");
+    require_positive(errors, "end_joints.stiffness", j.stiffness, "N/m");
+    require_non_negative(errors, "end_joints.damping", j.damping, "N*s/m");
+    require_positive(errors, "end_joints.constraint_time_constant", j.constraint_time_constant, "s");
     if (!(j.piston_mass == 0.0 || j.piston_mass >= kMinPistonMass))
-      reject("end_joints.piston_mass", j.piston_mass, "0 (massless) or >= 3 kg");
+      add(errors, "end_joints.piston_mass",
+          expected_got("0 (massless joints) or >= 3 kg (the rod alone weighs that)", j.piston_mass, "kg"));
   } else if (j.piston_mass != 0.0) {
-    reject("end_joints.piston_mass", j.piston_mass, "0 while end_joints.enabled is false");
+    add(errors, "end_joints.piston_mass",
+        expected_got("0 while end_joints.enabled is false (a piston mass needs the end joints)", j.piston_mass, "kg"));
   }
   const ThermalParams& t = p.thermal;
-  require_positive("thermal.temperature", t.temperature, "K");
+  require_positive(errors, "thermal.temperature", t.temperature, "K");
   if (t.thermal_state) {
-    require_positive("thermal.heat_capacity", t.heat_capacity, "J/K");
-    require_non_negative("thermal.heat_transfer", t.heat_transfer, "W/K");
-    require_positive("thermal.ambient_temperature", t.ambient_temperature, "K");
+    require_positive(errors, "thermal.heat_capacity", t.heat_capacity, "J/K");
+    require_non_negative(errors, "thermal.heat_transfer", t.heat_transfer, "W/K");
+    require_positive(errors, "thermal.ambient_temperature", t.ambient_temperature, "K");
   }
-  return p;
+  return errors;
 }
+
+namespace {
 
 std::optional<OneWayValve> make_relief(std::string_view name, const ReliefValveParams& valve,
                                        const FlowLawParams& law, double area) {

@@ -36,9 +36,14 @@ namespace raildyn::damper {
 
 class HydraulicDamper final : public ForceElement {
  public:
-  /// Validates `params`; throws std::invalid_argument naming the parameter, its
-  /// value and what is expected.
+  /// Validates `params` (check()); throws the first ParameterError.
   explicit HydraulicDamper(const HydraulicDamperParams& params);
+
+  /// Every rule `params` breaks, each naming its field path ("orifice3.length",
+  /// "fluid.viscosity_2", "relief.base_compression.length"), the value found and what
+  /// is expected; empty for valid parameters. The one statement of the rules: the
+  /// constructor and the YAML loader both use it.
+  static ParameterErrors check(const HydraulicDamperParams& params);
 
   std::vector<StateInfo> state_info() const override;
   /// x = 0, every pressure P_air0 (eq. 48); with end joints the piston sits at

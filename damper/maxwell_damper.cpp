@@ -3,80 +3,118 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <string_view>
+#include <tuple>
 
 namespace raildyn::damper {
 namespace {
 
 constexpr double kLinearReferenceVelocity = 0.1;  // [m/s]: scale of the linear law's reference force
 
-[[noreturn]] void reject(std::string_view field, double value, std::string_view expected) {
-  std::ostringstream message;
-  message.precision(6);
-  message << "Maxwell damper parameter " << field << ": expected " << expected << ", got " << value;
-  throw std::invalid_argument(message.str());
+void add(ParameterErrors& errors, std::string field, std::string message) {
+  errors.emplace_back("Maxwell damper", std::move(field), std::move(message));
 }
 
-void require_positive(std::string_view field, double value, std::string_view unit) {
-  if (!(value > 0.0) || !std::isfinite(value)) reject(field, value, "> 0 " + std::string(unit));
+void require_positive(ParameterErrors& errors, std::string field, double value, std::string_view unit) {
+  if (!(value > 0.0) || !std::isfinite(value))
+    add(errors, std::move(field), expected_got("> 0 " + std::string(unit), value, unit));
 }
 
 std::string indexed(std::string_view field, std::size_t i) {
   return std::string(field) + "[" + std::to_string(i) + "]";
 }
 
-void validate_table(const TableDashpotParams& t) {
+void check_table(const TableDashpotParams& t, ParameterErrors& errors) {
   const std::size_t n = t.velocities.size();
-  if (t.forces.size() != n)
-    reject("table.forces (count)", static_cast<double>(t.forces.size()),
-           "as many forces as velocities (" + std::to_string(n) + ")");
-  if (n < 2) reject("table.velocities (count)", static_cast<double>(n), "at least 2 points");
-  bool has_origin = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(t.velocities[i])) reject(indexed("table.velocities", i), t.velocities[i], "a finite m/s");
-    if (!std::isfinite(t.forces[i])) reject(indexed("table.forces", i), t.forces[i], "a finite N");
-    if (i > 0 && !(t.velocities[i] > t.velocities[i - 1]))
-      reject(indexed("table.velocities", i), t.velocities[i],
-             "> the previous velocity " + std::to_string(t.velocities[i - 1]) + " m/s (strictly increasing)");
-    if (i > 0 && !(t.forces[i] > t.forces[i - 1]))
-      reject(indexed("table.forces", i), t.forces[i],
-             "> the previous force " + std::to_string(t.forces[i - 1]) +
-                 " N (strictly increasing: a positive minimum slope keeps f⁻¹ Lipschitz)");
-    if (t.velocities[i] == 0.0) {
-      if (t.forces[i] != 0.0) reject(indexed("table.forces", i), t.forces[i], "0 N at velocity 0 (f(0) = 0)");
-      has_origin = true;
+  if (n < 2) {
+    add(errors, "table.velocities",
+        "expected a list of at least 2 velocities through 0, e.g. [0 m/s, 0.01 m/s, 0.1 m/s], got " +
+            std::to_string(n));
+    return;
+  }
+  if (t.forces.size() != n) {
+    add(errors, "table.forces",
+        "expected as many forces as velocities (" + std::to_string(n) + "), got " + std::to_string(t.forces.size()));
+    return;
+  }
+  // The first entry out of order in each list (entry i, 0-based).
+  bool ordered = true;
+  for (const auto& [field, values, unit, what] :
+       {std::tuple{"table.velocities", &t.velocities, "m/s", "velocities"},
+        std::tuple{"table.forces", &t.forces, "N", "forces (a positive minimum slope, so that the dashpot velocity "
+                                                   "f^-1(F) is Lipschitz)"}}) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v = (*values)[i];
+      if (!std::isfinite(v)) {
+        add(errors, indexed(field, i), expected_got(std::string("a finite ") + unit, v));
+        ordered = false;
+        break;
+      }
+      if (i > 0 && !(v > (*values)[i - 1])) {
+        add(errors, indexed(field, i),
+            expected_got(std::string("strictly increasing ") + what + ", > the previous entry " +
+                             number((*values)[i - 1]) + " " + unit,
+                         v, unit));
+        ordered = false;
+        break;
+      }
     }
   }
-  if (!has_origin) reject("table.velocities", t.velocities.front(), "a point at velocity 0 (f(0) = 0)");
-  if (!(t.velocities.back() > 0.0))
-    reject("table.velocities", t.velocities.back(), "a last velocity > 0 m/s (rebound covered)");
+  if (!ordered) return;
+  std::optional<std::size_t> origin;
+  for (std::size_t i = 0; i < n; ++i)
+    if (t.velocities[i] == 0.0) origin = i;
+  if (!origin) {
+    add(errors, "table.velocities",
+        expected_got("a point at 0 m/s (f(0) = 0; a table with velocities >= 0 only is mirrored to compression)",
+                     t.velocities.front(), "m/s") +
+            " as the first velocity");
+  } else if (t.forces[*origin] != 0.0) {
+    add(errors, indexed("table.forces", *origin), expected_got("0 N at 0 m/s (f(0) = 0)", t.forces[*origin], "N"));
+  } else if (!(t.velocities.back() > 0.0)) {
+    add(errors, "table.velocities",
+        expected_got("a last velocity > 0 m/s (rebound covered)", t.velocities.back(), "m/s"));
+  }
+}
+
+void check_law(const MaxwellDamperParams& p, ParameterErrors& errors) {
+  switch (p.law) {
+    case DashpotLawKind::linear: require_positive(errors, "damping", p.damping, "N*s/m"); break;
+    case DashpotLawKind::bilinear: {
+      const BilinearDashpotParams& b = p.bilinear;
+      require_positive(errors, "bilinear.low_speed_damping", b.low_speed_damping, "N*s/m");
+      require_positive(errors, "bilinear.blow_off_force", b.blow_off_force, "N");
+      require_positive(errors, "bilinear.high_speed_damping", b.high_speed_damping, "N*s/m");
+      if (!(b.low_speed_damping > 0.0 && b.blow_off_force > 0.0)) break;  // no v_b
+      const double v_b = b.blow_off_force / b.low_speed_damping;
+      if (!(b.knee_width >= 0.0 && b.knee_width < 2.0 * v_b))
+        add(errors, "bilinear.knee_width",
+            expected_got("a knee width 0 <= w < 2 v_b = " + number(2.0 * v_b) +
+                             " m/s (the blend spans v_b +- w/2 and must end above v = 0)",
+                         b.knee_width, "m/s"));
+      break;
+    }
+    case DashpotLawKind::table: check_table(p.table, errors); break;
+  }
+}
+
+template <class E>
+const MaxwellDamperParams& throw_first(const MaxwellDamperParams& p, const E& errors) {
+  if (!errors.empty()) throw errors.front();
+  return p;
 }
 
 const MaxwellDamperParams& validated_law(const MaxwellDamperParams& p) {
-  switch (p.law) {
-    case DashpotLawKind::linear: require_positive("damping", p.damping, "N*s/m"); break;
-    case DashpotLawKind::bilinear: {
-      const BilinearDashpotParams& b = p.bilinear;
-      require_positive("bilinear.low_speed_damping", b.low_speed_damping, "N*s/m");
-      require_positive("bilinear.blow_off_force", b.blow_off_force, "N");
-      require_positive("bilinear.high_speed_damping", b.high_speed_damping, "N*s/m");
-      const double v_b = b.blow_off_force / b.low_speed_damping;
-      if (!(b.knee_width >= 0.0 && b.knee_width < 2.0 * v_b))
-        reject("bilinear.knee_width", b.knee_width,
-               "0 <= w < 2 v_b = " + std::to_string(2.0 * v_b) + " m/s (the blend must end above v = 0)");
-      break;
-    }
-    case DashpotLawKind::table: validate_table(p.table); break;
-  }
-  return p;
+  ParameterErrors errors;
+  check_law(p, errors);
+  return throw_first(p, errors);
 }
 
 const MaxwellDamperParams& validated(const MaxwellDamperParams& p) {
-  require_positive("series_stiffness", p.series_stiffness, "N/m");
-  if (!(p.parallel_stiffness >= 0.0) || !std::isfinite(p.parallel_stiffness))
-    reject("parallel_stiffness", p.parallel_stiffness, ">= 0 N/m");
-  return p;
+  return throw_first(p, MaxwellDamper::check(p));
 }
 
 // Linear interpolation of y(x) on strictly increasing x, extrapolated with the end segments.
@@ -162,6 +200,15 @@ double DashpotLaw::reference_force() const {
     case DashpotLawKind::table: return std::max(-table_f_.front(), table_f_.back());
   }
   return 1.0;
+}
+
+ParameterErrors MaxwellDamper::check(const MaxwellDamperParams& p) {
+  ParameterErrors errors;
+  require_positive(errors, "series_stiffness", p.series_stiffness, "N/m");
+  if (!(p.parallel_stiffness >= 0.0) || !std::isfinite(p.parallel_stiffness))
+    add(errors, "parallel_stiffness", expected_got(">= 0 N/m", p.parallel_stiffness, "N/m"));
+  check_law(p, errors);
+  return errors;
 }
 
 MaxwellDamper::MaxwellDamper(const MaxwellDamperParams& params) : params_(validated(params)), law_(params_) {}

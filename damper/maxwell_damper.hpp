@@ -18,6 +18,7 @@
 
 #include "damper/force_element.hpp"
 #include "damper/maxwell_damper_params.hpp"
+#include "damper/parameter_error.hpp"
 
 namespace raildyn::damper {
 
@@ -26,8 +27,8 @@ namespace raildyn::damper {
 /// compression v < 0 apart).
 class DashpotLaw {
  public:
-  /// Validates the law's parameters in `params`; throws std::invalid_argument
-  /// naming the parameter, its value and what is expected.
+  /// Validates the law's parameters in `params` (as MaxwellDamper::check); throws
+  /// the first ParameterError.
   explicit DashpotLaw(const MaxwellDamperParams& params);
 
   double force(double velocity) const;  ///< f(v) [N] for v [m/s]
@@ -43,9 +44,13 @@ class DashpotLaw {
 
 class MaxwellDamper final : public ForceElement {
  public:
-  /// Validates `params`; throws std::invalid_argument naming the parameter, its
-  /// value and what is expected.
+  /// Validates `params` (check()); throws the first ParameterError.
   explicit MaxwellDamper(const MaxwellDamperParams& params);
+
+  /// Every rule `params` breaks, each naming its field path ("series_stiffness",
+  /// "bilinear.knee_width", "table.forces[2]"), the value found and what is expected;
+  /// empty for valid parameters. The constructor and the YAML loader both use it.
+  static ParameterErrors check(const MaxwellDamperParams& params);
 
   /// One state: "spring_force" F_s [N], typical magnitude the law's reference force.
   std::vector<StateInfo> state_info() const override;

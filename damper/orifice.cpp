@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "damper/fast_tanh.hpp"
 
@@ -14,15 +14,16 @@ namespace {
 constexpr double kThinShortBoundary = 2.0;   // l/d_h
 constexpr double kLongBoundary = 10.0;       // l/d_h
 constexpr double kBoundaryBand = 0.1;        // forced classes may reach this far past 2
-constexpr double kMinTanhCoefficient = 1.8318;  // atanh(0.95), eq. (8)
+constexpr double kMaxForcedThin = kThinShortBoundary + kBoundaryBand;   // l/d_h = 2.1
+constexpr double kMinForcedShort = kThinShortBoundary - kBoundaryBand;  // l/d_h = 1.9
+constexpr double kMinTanhValue = 0.95;       // tanh(C_b) at λ = λ_crit, eq. (8)
 
-[[noreturn]] void reject(std::string_view name, std::string_view field, double value,
-                         std::string_view expected) {
-  std::ostringstream message;
-  message.precision(6);
-  message << "hydraulic damper parameter " << name << "." << field << ": expected " << expected
-          << ", got " << value;
-  throw std::invalid_argument(message.str());
+void add(ParameterErrors& errors, std::string field, std::string message) {
+  errors.emplace_back("hydraulic damper", std::move(field), std::move(message));
+}
+
+std::string field_of(std::string_view name, std::string_view field) {
+  return std::string(name) + "." + std::string(field);
 }
 
 }  // namespace
@@ -33,44 +34,62 @@ OrificeClass orifice_class_for(double length_ratio) {
 }
 
 bool near_class_boundary(double length_ratio) {
-  return std::abs(length_ratio - kThinShortBoundary) < kBoundaryBand;
+  // The same bounds as the forced classes' checks below: the warning band is where both may be forced.
+  return length_ratio >= kMinForcedShort && length_ratio <= kMaxForcedThin;
+}
+
+void check_flow_law(const FlowLawParams& law, ParameterErrors& errors) {
+  if (!(law.critical_flow_number > 0.0))
+    add(errors, "flow_law.critical_flow_number", expected_got("> 0", law.critical_flow_number));
+  // tanh(C_b) >= 0.95 written as C_b >= atanh(0.95) = 1.83178 (tanh is increasing).
+  static const double min_tanh_coefficient = std::atanh(kMinTanhValue);
+  if (!(law.tanh_coefficient >= min_tanh_coefficient))
+    add(errors, "flow_law.tanh_coefficient",
+        expected_got("C_b >= atanh(0.95) = " + number(min_tanh_coefficient) +
+                         " so that tanh(C_b) >= 0.95 at the critical flow number (eq. 8)",
+                     law.tanh_coefficient) +
+            " (tanh(C_b) = " + number(std::tanh(law.tanh_coefficient)) + ")");
+  if (!(law.short_law_switch > 0.0))
+    add(errors, "flow_law.short_law_switch", expected_got("> 0", law.short_law_switch));
+}
+
+void check_orifice(const OrificeParams& params, std::string_view name, ParameterErrors& errors) {
+  if (!(params.diameter > 0.0)) add(errors, field_of(name, "diameter"), expected_got("> 0 m", params.diameter, "m"));
+  if (!(params.length >= 0.0)) add(errors, field_of(name, "length"), expected_got(">= 0 m", params.length, "m"));
+  if (!(params.diameter > 0.0) || !(params.length >= 0.0)) return;  // no l/d
+  const double ratio = params.length / params.diameter;
+  const std::string at_ratio = " (l/d = " + number(ratio) + ")";
+  if (ratio > kLongBoundary) {
+    add(errors, field_of(name, "length"),
+        expected_got("l/d <= 10, a length <= " + number(kLongBoundary * params.diameter) +
+                         " m at this diameter (long orifices are out of the model's scope, "
+                         "docs/theory/damper.md#flow-number); shorten it or widen the diameter",
+                     params.length, "m") +
+            at_ratio);
+    return;
+  }
+  if (params.forced_class == OrificeClass::thin_bladed && ratio > kMaxForcedThin)
+    add(errors, field_of(name, "length"),
+        expected_got("l/d <= 2.1 for the thin-bladed law (eq. 9 is fitted below 2), a length <= " +
+                         number(kMaxForcedThin * params.diameter) + " m at this diameter",
+                     params.length, "m") +
+            at_ratio);
+  if (params.forced_class == OrificeClass::short_tube && ratio < kMinForcedShort)
+    add(errors, field_of(name, "length"),
+        expected_got("l/d >= 1.9 for a forced short class (eq. 10 holds from 2), a length >= " +
+                         number(kMinForcedShort * params.diameter) + " m at this diameter",
+                     params.length, "m") +
+            at_ratio);
 }
 
 Orifice::Orifice(const OrificeParams& params, const FlowLawParams& law, std::string_view name)
     : laminar_law_(law.laminar_law), diameter_(params.diameter) {
-  if (!(params.diameter > 0.0)) reject(name, "diameter", params.diameter, "> 0 m");
-  if (!(params.length >= 0.0)) reject(name, "length", params.length, ">= 0 m");
-  if (!(law.critical_flow_number > 0.0))
-    reject("flow_law", "critical_flow_number", law.critical_flow_number, "> 0");
-  if (!(law.tanh_coefficient >= kMinTanhCoefficient))
-    reject("flow_law", "tanh_coefficient", law.tanh_coefficient,
-           ">= 1.8318 so that tanh(C_b) >= 0.95 (eq. 8)");
-  if (!(law.short_law_switch > 0.0))
-    reject("flow_law", "short_law_switch", law.short_law_switch, "> 0");
+  ParameterErrors errors;
+  check_flow_law(law, errors);
+  check_orifice(params, name, errors);
+  if (!errors.empty()) throw errors.front();
   length_ratio_ = params.length / params.diameter;
-  if (length_ratio_ > kLongBoundary)
-    reject(name, "length", params.length,
-           "l/d <= 10 (got l/d = " + std::to_string(length_ratio_) +
-               "; long orifices are out of the model's scope)");
-  switch (params.forced_class) {
-    case OrificeClass::automatic:
-      class_ = orifice_class_for(length_ratio_);
-      break;
-    case OrificeClass::thin_bladed:
-      if (length_ratio_ > kThinShortBoundary + kBoundaryBand)
-        reject(name, "length", params.length,
-               "l/d <= 2.1 for a forced thin-bladed class (eq. 9 holds below 2), l/d = " +
-                   std::to_string(length_ratio_));
-      class_ = OrificeClass::thin_bladed;
-      break;
-    case OrificeClass::short_tube:
-      if (length_ratio_ < kThinShortBoundary - kBoundaryBand)
-        reject(name, "length", params.length,
-               "l/d >= 1.9 for a forced short class (eq. 10 holds from 2), l/d = " +
-                   std::to_string(length_ratio_));
-      class_ = OrificeClass::short_tube;
-      break;
-  }
+  class_ = params.forced_class == OrificeClass::automatic ? orifice_class_for(length_ratio_) : params.forced_class;
   area_ = std::numbers::pi * diameter_ * diameter_ / 4.0;
   // Eq. (9), piecewise linear; continued past 2 only within the forced band.
   thin_limit_ = length_ratio_ <= 1.0 ? 0.61 + 0.17 * length_ratio_

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "damper/hydraulic_damper_params.hpp"
+#include "damper/parameter_error.hpp"
 
 namespace raildyn::damper {
 
@@ -28,15 +29,23 @@ struct OrificeFlow {
 /// Class that l/d_h gives: thin-bladed below 2, short from 2 to 10 (see
 /// docs/theory/damper.md#flow-number). Returns `automatic` for l/d_h > 10 (long: out of scope) or < 0.
 OrificeClass orifice_class_for(double length_ratio);
-/// True within 0.1 of l/d_h = 2, where the two laws differ about ×3 at λ = 200
-/// (the YAML loader warns there).
+/// True for l/d_h in [1.9, 2.1], the band where either class may be forced and the two
+/// laws differ about ×3 at λ = 200 (the YAML loader warns there when the class is automatic).
 bool near_class_boundary(double length_ratio);
+
+/// Appends an error for each flow-law constant out of range: critical_flow_number > 0,
+/// tanh(C_b) >= 0.95, i.e. C_b >= atanh(0.95) = 1.83178 (eq. 8), short_law_switch > 0.
+/// Fields are named "flow_law.<field>".
+void check_flow_law(const FlowLawParams& law, ParameterErrors& errors);
+/// Appends an error for each rule `params` breaks: diameter > 0 m, length >= 0 m,
+/// l/d <= 10, a forced class within its law's range (thin-bladed l/d <= 2.1, short
+/// l/d >= 1.9). Fields are named "<name>.diameter", "<name>.length".
+void check_orifice(const OrificeParams& params, std::string_view name, ParameterErrors& errors);
 
 class Orifice {
  public:
-  /// Validates diameter > 0, length >= 0, l/d <= 10 and a forced class within its
-  /// law's range (thin-bladed l/d <= 2.1, short l/d >= 1.9); throws
-  /// std::invalid_argument naming `name` (e.g. "orifice3").
+  /// Validates `law` (check_flow_law) and `params` (check_orifice); throws the first
+  /// ParameterError, naming `name` (e.g. "orifice3").
   Orifice(const OrificeParams& params, const FlowLawParams& law, std::string_view name);
 
   /// C_q(λ) [-] of this orifice's class, λ >= 0 [-].
@@ -73,7 +82,8 @@ class Orifice {
 /// range Δp_open) and the relief valves (start ΔP_cr, range full_open_pressure_rise).
 class OneWayValve {
  public:
-  /// `opening_start` [Pa] >= 0 and `opening_range` [Pa] > 0 are validated by the caller.
+  /// `opening_start` [Pa] >= 0 and `opening_range` [Pa] > 0 are validated by the caller;
+  /// the orifice is thin-bladed, so check_orifice with a forced thin class applies.
   OneWayValve(const OrificeParams& params, const FlowLawParams& law, double opening_start,
               double opening_range, std::string_view name);
 

@@ -15,11 +15,16 @@ constexpr double max_cant = 0.2;        // [rad], about 300 mm over 1.5 m
 constexpr double max_curvature = 0.1;   // [1/m], radius 10 m
 constexpr double max_panel = 5.0;       // [m], Gauss–Legendre panel length for x, y
 
-[[noreturn]] void bad_segment(std::size_t i, const char* field, double value, const char* expected) {
+std::string number(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+[[noreturn]] void bad_segment(std::size_t i, const char* field, double value, const std::string& expected) {
   std::ostringstream msg;
-  msg << "layout: segments[" << i << "]." << field << ": expected " << expected << ", got "
-      << value;
-  throw std::invalid_argument(msg.str());
+  msg << "expected " << expected << ", got " << value;
+  throw LayoutError("segments[" + std::to_string(i) + "]." + field, msg.str());
 }
 
 }  // namespace
@@ -28,12 +33,16 @@ double cant_angle(double h, double rail_distance) { return std::asin(h / rail_di
 double cant_height(double phi, double rail_distance) { return rail_distance * std::sin(phi); }
 
 Layout::Layout(std::vector<Segment> segments) : segments_(std::move(segments)) {
-  if (segments_.empty()) throw std::invalid_argument("layout: segments: expected at least one");
+  if (segments_.empty()) throw LayoutError("segments", "expected at least one");
   for (std::size_t i = 0; i < segments_.size(); ++i) {
     const Segment& g = segments_[i];
     if (!(std::isfinite(g.length) && g.length > 0.0)) bad_segment(i, "length", g.length, "> 0 m");
     if (!(std::isfinite(g.curvature) && std::abs(g.curvature) <= max_curvature)) {
-      bad_segment(i, "curvature", g.curvature, "|κ| <= 0.1 1/m");
+      bad_segment(i, "curvature", g.curvature,
+                  "|κ| <= 0.1 1/m, a radius >= 10 m" +
+                      (std::isfinite(g.curvature) && g.curvature != 0.0
+                           ? " (this one " + number(1.0 / std::abs(g.curvature)) + " m)"
+                           : std::string()));
     }
     if (!(std::isfinite(g.cant) && std::abs(g.cant) < max_cant)) {
       bad_segment(i, "cant", g.cant, "|φ| < 0.2 rad");

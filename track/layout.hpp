@@ -5,6 +5,8 @@
 // left rail (banks the track frame about +x, roll left side up).
 
 #include <cstddef>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace raildyn::track {
@@ -42,6 +44,22 @@ struct LayoutPoint {
   double cant = 0.0;            ///< Cant angle φ [rad], > 0 left rail up.
   double dcant_ds = 0.0;        ///< dφ/ds [rad/m] (same one-sided rule).
   double cant_height = 0.0;     ///< Cant height 2b sin φ [m] over 2b = 1.5 m.
+};
+
+/// A segment parameter outside the layout's domain, named by its field path
+/// ("segments[2].curvature"), so that a loader reports it at the key that gave it.
+/// what() is "layout: <field>: <message>".
+class LayoutError : public std::invalid_argument {
+ public:
+  LayoutError(std::string field, std::string message)
+      : std::invalid_argument("layout: " + field + ": " + message), field_(std::move(field)),
+        message_(std::move(message)) {}
+  const std::string& field() const { return field_; }      ///< e.g. "segments[2].curvature"
+  const std::string& message() const { return message_; }  ///< "expected ..., got ..."
+
+ private:
+  std::string field_;
+  std::string message_;
 };
 
 /// A layout: segments one after another from s = 0 at the origin, heading along x.

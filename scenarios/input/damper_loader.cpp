@@ -1,11 +1,13 @@
 #include "scenarios/input/damper_loader.hpp"
 
+#include "damper/hydraulic_damper.hpp"
+#include "damper/orifice.hpp"
 #include "scenarios/input/maxwell_loader.hpp"
+#include "scenarios/input/parameter_errors.hpp"
 
 #include <fmt/format.h>
 
-#include <cmath>
-#include <numbers>
+#include <array>
 
 namespace raildyn::input {
 namespace {
@@ -26,41 +28,21 @@ constexpr std::array<Choice<d::ChamberStates>, 2> kChamberStates{{
     {"pressures", d::ChamberStates::pressures},
 }};
 
-constexpr double kMaxShortLengthRatio = 10.0;  // l/d_h above which an orifice is long (docs/theory/damper.md#flow-number)
-constexpr double kClassBoundary = 2.0;         // l/d_h between thin-bladed and short
-constexpr double kClassBoundaryMargin = 0.1;   // |l/d_h - 2| below which the class is ambiguous
-constexpr double kMinTanhCoefficient = 1.832;  // tanh(C_b) >= 0.95 (docs/theory/damper.md#thin-bladed-orifices, eq. 8)
-constexpr double kMinWaltherViscosity = 0.3e-6;  // ν + 0.7 cSt > 1 cSt for log log (eq. 36) [m²/s]
-constexpr double kMinPistonMass = 3.0;         // the rod alone weighs that (docs/theory/damper.md#end-joints) [kg]
-
-double circle_area(double diameter) { return std::numbers::pi * diameter * diameter / 4.0; }
-
-/// l/d of a round orifice: beyond 10 is an error.
-void check_length_ratio(Reader& r, double diameter, double length) {
-  if (diameter <= 0.0) return;  // already reported
-  const double ratio = length / diameter;
-  if (ratio > kMaxShortLengthRatio) {
-    r.error("length", fmt::format("l/d = {:.4g} is beyond 10: long orifices are out of scope "
-                                  "(docs/theory/damper.md#flow-number); shorten it to <= {} or widen the diameter",
-                                  ratio, format_quantity(kMaxShortLengthRatio * diameter, Kind::length)));
-  }
-}
+// The damper model states its rules (damper::HydraulicDamper::check); the reader only
+// reads the fields, with the unit and sign of each, and reports what the model finds
+// at the key that gave the value (report_parameter_errors).
 
 void read_orifice(Reader r, d::OrificeParams& o) {
   r.optional("diameter", o.diameter, Kind::length, Check::positive());
   r.optional("length", o.length, Kind::length, Check::non_negative());
   r.choice("class", o.forced_class, kOrificeClasses);
-  check_length_ratio(r, o.diameter, o.length);
-  if (o.diameter <= 0.0) return;
-  const double ratio = o.length / o.diameter;
-  if (o.forced_class == d::OrificeClass::automatic && std::abs(ratio - kClassBoundary) <= kClassBoundaryMargin) {
+  // A warning, not an error: both laws hold there and the model picks one by l/d; the
+  // user should know that the choice moves the force about 3 times, and can force it.
+  if (o.diameter > 0.0 && o.forced_class == d::OrificeClass::automatic &&
+      d::near_class_boundary(o.length / o.diameter)) {
     r.warn("length", fmt::format("l/d = {:.4g} is within 0.1 of 2, where the thin-bladed and short laws differ "
                                  "up to 3 times; set `class: thin_bladed` or `class: short` to choose",
-                                 ratio));
-  } else if (o.forced_class == d::OrificeClass::thin_bladed && ratio >= kClassBoundary + kClassBoundaryMargin) {
-    r.warn("class", fmt::format("thin_bladed forced at l/d = {:.4g}: eq. (9) is fitted for l/d < 2", ratio));
-  } else if (o.forced_class == d::OrificeClass::short_tube && ratio <= kClassBoundary - kClassBoundaryMargin) {
-    r.warn("class", fmt::format("short forced at l/d = {:.4g}: eqs. (10)-(11) are fitted for l/d >= 2", ratio));
+                                 o.length / o.diameter));
   }
 }
 
@@ -69,16 +51,6 @@ void read_geometry(Reader r, d::GeometryParams& g) {
   r.optional("rod_diameter", g.rod_diameter, Kind::length, Check::positive());
   r.optional("tube_length", g.tube_length, Kind::length, Check::positive());
   r.optional("piston_width", g.piston_width, Kind::length, Check::positive());
-  if (g.rod_diameter >= g.piston_diameter) {
-    r.error("rod_diameter", fmt::format("the rod ({}) must be thinner than the piston ({})",
-                                        format_quantity(g.rod_diameter, Kind::length),
-                                        format_quantity(g.piston_diameter, Kind::length)));
-  }
-  if (g.piston_width >= g.tube_length) {
-    r.error("piston_width", fmt::format("the piston ({}) must be narrower than the tube is long ({})",
-                                        format_quantity(g.piston_width, Kind::length),
-                                        format_quantity(g.tube_length, Kind::length)));
-  }
 }
 
 void read_check_valve(Reader r, d::CheckValveParams& c) {
@@ -86,8 +58,10 @@ void read_check_valve(Reader r, d::CheckValveParams& c) {
   r.optional("length", c.length, Kind::length, Check::non_negative());
   r.optional("opening_pressure_difference", c.opening_pressure_difference, Kind::pressure_difference,
              Check::positive());
-  check_length_ratio(r, c.diameter, c.length);
-  if (c.diameter > 0.0 && c.length / c.diameter >= kClassBoundary) {
+  // A warning: the model accepts the thin-bladed law up to l/d = 2.1 (an error beyond),
+  // extrapolating eq. (9) from 2, where the class it would choose is short.
+  if (c.diameter > 0.0 && d::orifice_class_for(c.length / c.diameter) == d::OrificeClass::short_tube &&
+      d::near_class_boundary(c.length / c.diameter)) {
     r.warn("length", fmt::format("l/d = {:.4g}: the check valve is modelled as thin-bladed, fitted for l/d < 2",
                                  c.length / c.diameter));
   }
@@ -98,18 +72,13 @@ void read_flow_law(Reader r, d::FlowLawParams& f) {
   r.optional("tanh_coefficient", f.tanh_coefficient, Kind::dimensionless, Check::positive());
   r.optional("short_law_switch", f.short_law_switch, Kind::dimensionless, Check::positive());
   r.choice("laminar_law", f.laminar_law, kLaminarLaws);
-  if (f.tanh_coefficient > 0.0 && f.tanh_coefficient < kMinTanhCoefficient) {
-    r.warn("tanh_coefficient", fmt::format("C_b = {} gives tanh(C_b) < 0.95 at the critical flow number "
-                                           "(docs/theory/damper.md#thin-bladed-orifices, eq. 8: C_b >= 1.832)",
-                                           f.tanh_coefficient));
-  }
 }
 
 void read_fluid(Reader r, d::FluidParams& f) {
   r.optional("liquid_density", f.liquid_density, Kind::density, Check::positive());
-  r.optional("gas_density", f.gas_density, Kind::density, Check::positive());
-  r.optional("gas_fraction", f.gas_fraction, Kind::dimensionless, Check::in_range(0.0, 0.2));
-  r.optional("gas_polytropic_index", f.gas_polytropic_index, Kind::dimensionless, Check::at_least(1.0));
+  r.optional("gas_density", f.gas_density, Kind::density);
+  r.optional("gas_fraction", f.gas_fraction, Kind::dimensionless);
+  r.optional("gas_polytropic_index", f.gas_polytropic_index, Kind::dimensionless);
   r.optional("saturation_pressure", f.saturation_pressure, Kind::pressure, Check::positive());
   r.optional("vapour_pressure", f.vapour_pressure, Kind::pressure, Check::positive());
   r.optional("viscosity_1", f.viscosity_1, Kind::kinematic_viscosity, Check::positive());
@@ -118,48 +87,15 @@ void read_fluid(Reader r, d::FluidParams& f) {
   r.optional("viscosity_temperature_2", f.viscosity_temperature_2, Kind::temperature, Check::positive());
   r.optional("gas_viscosity", f.gas_viscosity, Kind::dynamic_viscosity, Check::positive());
   r.optional("liquid_bulk_modulus", f.liquid_bulk_modulus, Kind::modulus, Check::positive(), "hayward");
-  r.optional("hayward_temperature_coefficient", f.hayward_temperature_coefficient, Kind::inverse_temperature,
-             Check::non_negative());
+  r.optional("hayward_temperature_coefficient", f.hayward_temperature_coefficient, Kind::inverse_temperature);
   r.optional("smooth_release", f.smooth_release);
   r.optional("air_release", f.air_release);
-
-  if (f.vapour_pressure >= f.saturation_pressure) {
-    r.error("vapour_pressure", fmt::format("the vapour pressure ({}) must be below the saturation pressure ({})",
-                                           format_quantity(f.vapour_pressure, Kind::pressure),
-                                           format_quantity(f.saturation_pressure, Kind::pressure)));
-  }
-  for (const auto& [key, nu] : {std::pair{"viscosity_1", f.viscosity_1}, std::pair{"viscosity_2", f.viscosity_2}}) {
-    if (nu > 0.0 && nu <= kMinWaltherViscosity) {
-      r.error(key, fmt::format("{} is at or below 0.3 cSt, where the viscosity-temperature law (eq. 36, "
-                               "log log(nu + 0.7 cSt)) is undefined",
-                               format_quantity(nu, Kind::kinematic_viscosity)));
-    }
-  }
-  const double dt = f.viscosity_temperature_2 - f.viscosity_temperature_1;
-  if (dt == 0.0) {
-    r.error("viscosity_temperature_2", "the two viscosity points need different temperatures");
-  } else if (dt * (f.viscosity_2 - f.viscosity_1) >= 0.0) {
-    r.error("viscosity_2", fmt::format("the viscosity must fall as the temperature rises: {} at {}, {} at {}",
-                                       format_quantity(f.viscosity_1, Kind::kinematic_viscosity),
-                                       format_quantity(f.viscosity_temperature_1, Kind::temperature),
-                                       format_quantity(f.viscosity_2, Kind::kinematic_viscosity),
-                                       format_quantity(f.viscosity_temperature_2, Kind::temperature)));
-  }
 }
 
-void read_reservoir(Reader r, d::ReservoirParams& res, const d::GeometryParams& g) {
+void read_reservoir(Reader r, d::ReservoirParams& res) {
   r.optional("bag_count", res.bag_count, Check::at_least(1.0));
   r.optional("bag_precharge_volume", res.bag_precharge_volume, Kind::volume, Check::positive());
-  r.optional("bag_polytropic_index", res.bag_polytropic_index, Kind::dimensionless, Check::at_least(1.0));
-  // docs/theory/damper.md#reservoir-and-check-valve, eq. (47): the rod pushed in to mid-stroke takes its volume from the bags.
-  const double rod_volume = circle_area(g.rod_diameter) * (g.tube_length - g.piston_width) / 2.0;
-  const double bags = res.bag_count * res.bag_precharge_volume;
-  if (bags <= rod_volume) {
-    r.error("bag_precharge_volume",
-            fmt::format("the air bags ({} in all) must hold more than the rod volume at mid-stroke, "
-                        "A_r (L_t - W_p)/2 = {} (docs/theory/damper.md#reservoir-and-check-valve, eq. 47)",
-                        format_quantity(bags, Kind::volume), format_quantity(rod_volume, Kind::volume)));
-  }
+  r.optional("bag_polytropic_index", res.bag_polytropic_index, Kind::dimensionless);
 }
 
 void read_relief_valve(Reader r, d::ReliefValveParams& v) {
@@ -170,7 +106,6 @@ void read_relief_valve(Reader r, d::ReliefValveParams& v) {
   r.optional("full_open_pressure_rise", v.full_open_pressure_rise, Kind::pressure_difference, Check::positive());
   r.optional("diameter", v.diameter, Kind::length, Check::positive());
   r.optional("length", v.length, Kind::length, Check::non_negative());
-  check_length_ratio(r, v.diameter, v.length);
   if (v.cracking_pressure_difference && r.has("cracking_force")) {
     r.warn("cracking_force", "ignored: cracking_pressure_difference is given");
   }
@@ -198,10 +133,6 @@ void read_bleed(Reader r, d::LaminarBleedParams& b) {
   r.optional("enabled", b.enabled);
   r.optional("diameter", b.diameter, Kind::length, Check::positive());
   r.optional("length", b.length, Kind::length, Check::positive());
-  if (b.enabled && b.length < 20.0 * b.diameter)
-    r.error("length", fmt::format("expected at least 20 diameters ({}) for fully developed laminar flow, got {}",
-                                  format_quantity(20.0 * b.diameter, Kind::length),
-                                  format_quantity(b.length, Kind::length)));
 }
 
 void read_end_joints(Reader r, d::EndJointParams& e) {
@@ -210,11 +141,6 @@ void read_end_joints(Reader r, d::EndJointParams& e) {
   r.optional("damping", e.damping, Kind::damping, Check::non_negative());
   r.optional("piston_mass", e.piston_mass, Kind::mass, Check::non_negative());
   r.optional("constraint_time_constant", e.constraint_time_constant, Kind::time, Check::positive());
-  if (e.piston_mass > 0.0 && e.piston_mass < kMinPistonMass) {
-    r.error("piston_mass", fmt::format("expected 0 (massless joints) or >= 3 kg (the rod alone weighs that), "
-                                       "got {}",
-                                       format_quantity(e.piston_mass, Kind::mass)));
-  }
 }
 
 void read_thermal(Reader r, d::ThermalParams& t) {
@@ -245,7 +171,7 @@ void read_hydraulic_damper(Reader& r, damper::HydraulicDamperParams& p) {
   read_check_valve(r.child("check_valve"), p.check_valve);
   read_flow_law(r.child("flow_law"), p.flow_law);
   read_fluid(r.child("fluid"), p.fluid);
-  read_reservoir(r.child("reservoir"), p.reservoir, p.geometry);
+  read_reservoir(r.child("reservoir"), p.reservoir);
   read_relief_valves(r.child("relief_valves"), p.relief);
   read_friction(r.child("friction"), p.friction);
   read_leakage(r.child("leakage"), p.leakage);
@@ -253,6 +179,8 @@ void read_hydraulic_damper(Reader& r, damper::HydraulicDamperParams& p) {
   read_bleed(r.child("piston_compression_bleed"), p.piston_compression_bleed);
   read_end_joints(r.child("end_joints"), p.end_joints);
   read_thermal(r.child("thermal"), p.thermal);
+  static constexpr std::array<FieldRename, 1> kRenames{{{"relief.", "relief_valves."}}};
+  report_parameter_errors(r, d::HydraulicDamper::check(p), kRenames);
 }
 
 void read_damper(Reader& r, DamperParams& params) {

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "scenarios/input/damper_loader.hpp"
+#include "scenarios/input/parameter_errors.hpp"
 #include "scenarios/input/wheelrail_reader.hpp"
 
 namespace raildyn::input {
@@ -176,6 +177,10 @@ std::optional<v::ElementParams> read_element(Reader& r, const Points& points,
   if (!ends) return std::nullopt;
   try {
     v::make_element(e, points.at(e.marker_j).position - points.at(e.marker_i).position);
+  } catch (const damper::ParameterError& x) {
+    // A damper's parameters were checked, and reported at their keys, where read_damper read them
+    // (this element's `damper:` or the vehicle's yaw_damper_variants).
+    if (!x.field().starts_with("damper.")) error_at_path(r, x.field(), x.message());
   } catch (const std::invalid_argument& x) {
     r.error("type", x.what());
   }

@@ -646,5 +646,25 @@ TEST(HydraulicDamper, ConservedFluidMassAndRestStateThroughTheInterface) {
   }
 }
 
+TEST(HydraulicDamper, CheckListsEveryBrokenRuleByItsField) {
+  HydraulicDamperParams p;
+  p.orifice3.diameter = -1e-3;
+  p.flow_law.tanh_coefficient = 1.8;
+  p.fluid.gas_fraction = 0.3;
+  p.relief.base_compression.length = 40e-3;  // l/d = 13.3, disabled valve: its orifice is still checked
+  std::vector<std::string> fields;
+  for (const ParameterError& e : HydraulicDamper::check(p)) fields.push_back(e.field());
+  EXPECT_EQ(fields, (std::vector<std::string>{"orifice3.diameter", "flow_law.tanh_coefficient", "fluid.gas_fraction",
+                                              "relief.base_compression.length"}));
+  EXPECT_TRUE(HydraulicDamper::check(HydraulicDamperParams{}).empty());
+  try {
+    HydraulicDamper d(p);
+    FAIL() << "expected a ParameterError";
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.field(), "orifice3.diameter");
+    EXPECT_EQ(std::string(e.what()), "hydraulic damper parameter orifice3.diameter: expected > 0 m, got -0.001 m");
+  }
+}
+
 }  // namespace
 }  // namespace raildyn::damper

@@ -111,7 +111,7 @@ TEST(DashpotLaw, TableIsInterpolatedAndExtrapolatedWithTheEndSlopes) {
 TEST(DashpotLaw, RejectsTablesThatAreNotStrictlyIncreasingThroughTheOrigin) {
   EXPECT_NE(message_of(table({0.0, 0.01, 0.1}, {0.0, 3e3, 2e3})).find("table.forces[2]"), std::string::npos);
   EXPECT_NE(message_of(table({0.0, 0.1, 0.05}, {0.0, 3e3, 4e3})).find("table.velocities[2]"), std::string::npos);
-  EXPECT_NE(message_of(table({0.01, 0.1}, {1e3, 3e3})).find("a point at velocity 0"), std::string::npos);
+  EXPECT_NE(message_of(table({0.01, 0.1}, {1e3, 3e3})).find("a point at 0 m/s"), std::string::npos);
   EXPECT_NE(message_of(table({0.0, 0.1}, {10.0, 3e3})).find("f(0) = 0"), std::string::npos);
   EXPECT_NE(message_of(table({0.0, 0.1}, {0.0})).find("as many forces as velocities"), std::string::npos);
   EXPECT_NE(message_of(table({-0.1, 0.0}, {-3e3, 0.0})).find("rebound covered"), std::string::npos);
@@ -120,18 +120,18 @@ TEST(DashpotLaw, RejectsTablesThatAreNotStrictlyIncreasingThroughTheOrigin) {
 TEST(MaxwellDamper, RejectsNonPhysicalParametersNamingThem) {
   auto p = bilinear();
   p.series_stiffness = -1e6;
-  EXPECT_EQ(message_of(p), "Maxwell damper parameter series_stiffness: expected > 0 N/m, got -1e+06");
+  EXPECT_EQ(message_of(p), "Maxwell damper parameter series_stiffness: expected > 0 N/m, got -1e+06 N/m");
   p = bilinear();
   p.parallel_stiffness = -1.0;
-  EXPECT_EQ(message_of(p), "Maxwell damper parameter parallel_stiffness: expected >= 0 N/m, got -1");
+  EXPECT_EQ(message_of(p), "Maxwell damper parameter parallel_stiffness: expected >= 0 N/m, got -1 N/m");
   p = bilinear();
   p.bilinear.blow_off_force = 0.0;
-  EXPECT_EQ(message_of(p), "Maxwell damper parameter bilinear.blow_off_force: expected > 0 N, got 0");
+  EXPECT_EQ(message_of(p), "Maxwell damper parameter bilinear.blow_off_force: expected > 0 N, got 0 N");
   p = bilinear(0.02);  // 2 v_b = 0.02 m/s: the blend would reach v = 0
   EXPECT_NE(message_of(p).find("bilinear.knee_width"), std::string::npos);
   p.law = DashpotLawKind::linear;
   p.damping = 0.0;
-  EXPECT_EQ(message_of(p), "Maxwell damper parameter damping: expected > 0 N*s/m, got 0");
+  EXPECT_EQ(message_of(p), "Maxwell damper parameter damping: expected > 0 N*s/m, got 0 N*s/m");
 }
 
 TEST(MaxwellDamper, StateEquationIsTheSeriesSpringDrivenByTheStrokeRate) {
@@ -168,6 +168,18 @@ TEST(MaxwellDamper, ConservesNothingAndRestsAtZeroSpringForce) {
   EXPECT_EQ(z[0], 0.0);
   ASSERT_TRUE(element.evaluate({0.0, 0.01, 0.0}, z, z_dot).valid);
   EXPECT_EQ(z_dot[0], 0.0);
+}
+
+TEST(MaxwellDamper, CheckListsEveryBrokenRuleByItsField) {
+  MaxwellDamperParams p;
+  p.series_stiffness = -1.0;
+  p.bilinear.knee_width = 1.0;  // >= 2 v_b = 0.02 m/s
+  const ParameterErrors errors = MaxwellDamper::check(p);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].field(), "series_stiffness");
+  EXPECT_EQ(errors[0].message(), "expected > 0 N/m, got -1 N/m");
+  EXPECT_EQ(errors[1].field(), "bilinear.knee_width");
+  EXPECT_TRUE(MaxwellDamper::check(MaxwellDamperParams{}).empty());
 }
 
 }  // namespace

@@ -356,6 +356,26 @@ TEST_F(CliContactTrack, BadLayoutAndSpectrumAreBadInput) {
   expect_bad_input("track " + setup.string(), dir_ / "t.h5", {"track.yaml:", "layout.segments", "irregularities.psd", "erri_low"});
 }
 
+// The layout's rules are the track model's (track::Layout), reported at the segment's key:
+// a radius below 10 m (|κ| > 0.1 1/m) at that segment's `radius`, 10 m itself accepted; the
+// band's order (track::validate) at `lambda_max`.
+TEST_F(CliContactTrack, LayoutAndBandRulesAreTheModelsAtTheirKeys) {
+  auto setup = [&](const std::string& radius, const std::string& band) {
+    return write("track.yaml", "kind: track\nlayout:\n  segments:\n    - {type: tangent, length: 100 m}\n"
+                               "    - {type: arc, length: 100 m, radius: " + radius + "}\n"
+                               "irregularities:\n  psd: erri_low\n  band: " + band + "\n");
+  };
+  const std::string good_band = "{lambda_min: 3 m, lambda_max: 150 m}";
+  expect_bad_input("track " + setup("9.99 m", good_band).string(), dir_ / "t.h5",
+                   {"track.yaml:5:", "layout.segments[1].radius: expected |κ| <= 0.1 1/m, a radius >= 10 m (this one "
+                                     "9.99 m), got 0.1001"});
+  EXPECT_EQ(run_cli("track " + setup("10 m", good_band).string() + " -o " + (dir_ / "ok.h5").string(), dir_).exit_code,
+            0);
+  expect_bad_input("track " + setup("1000 m", "{lambda_min: 150 m, lambda_max: 150 m}").string(), dir_ / "t.h5",
+                   {"track.yaml:8:", "irregularities.band.lambda_max: track band: expected 0 < lambda_min < "
+                                     "lambda_max [m], got [150, 150]"});
+}
+
 TEST_F(CliContactTrack, PlotDrawsContactAndTrackFigures) {
   const fs::path c = dir_ / "c.h5", t = dir_ / "t.h5";
   ASSERT_EQ(run_cli("contact " + source("scenarios/data/contact/s1002_60e1_1in40.yaml") + " -o " + c.string() +

@@ -162,4 +162,16 @@ TEST_F(Curving, BadInputNamesTheKey) {
       << o.err;
 }
 
+// The curve's radius bound is the track layout's (|κ| <= 0.1 1/m), reported at curve.radius:
+// 10 m is accepted, just below it is not (before: a second copy, radius >= 10 m, in the loader).
+TEST_F(Curving, RadiusBoundIsTheLayoutsAtTheCurvesKey) {
+  test::CliOutcome o = test::run_cli("check " + kBalance + " --set 'curve.radius=9.99 m'", dir_);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("curve.radius: expected |κ| <= 0.1 1/m, a radius >= 10 m (this one 9.99 m), got 0.1001"),
+            std::string::npos)
+      << o.err;
+  o = test::run_cli("check " + kBalance + " --set 'curve.radius=10 m'", dir_);
+  EXPECT_EQ(o.err.find("curve.radius"), std::string::npos) << o.err;
+}
+
 }  // namespace raildyn

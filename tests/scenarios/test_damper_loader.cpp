@@ -2,11 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
+#include "damper/hydraulic_damper.hpp"
+#include "damper/maxwell_damper.hpp"
+#include "damper/orifice.hpp"
 #include "tests/scenarios/input_test_support.hpp"
 
 namespace raildyn::input {
@@ -319,8 +325,9 @@ TEST_F(DamperFileErrors, NegativeDiameter) {
 TEST_F(DamperFileErrors, LongOrificeIsOutOfScope) {
   EXPECT_EQ(with_line(kOrifice3LengthLine, "  length: 4.4 mm"),
             at(kOrifice3LengthLine, 11) +
-                ": orifice3.length: l/d = 11 is beyond 10: long orifices are out of scope "
-                "(docs/theory/damper.md#flow-number); shorten it to <= 0.004 m or widen the diameter");
+                ": orifice3.length: expected l/d <= 10, a length <= 0.004 m at this diameter (long orifices are out "
+                "of the model's scope, docs/theory/damper.md#flow-number); shorten it or widen the diameter, got "
+                "0.0044 m (l/d = 11)");
 }
 
 TEST_F(DamperFileErrors, LengthRatioNearTwoWarns) {
@@ -376,34 +383,37 @@ TEST_F(DamperFileErrors, UnknownOrMissingType) {
 TEST_F(DamperFileErrors, PhysicsChecks) {
   // (The thick rod also leaves too little air in the bags: that error follows.)
   EXPECT_EQ(with_line(kRodDiameterLine, "  rod_diameter: 60 mm").rfind(
-                at(kRodDiameterLine, 17) + ": geometry.rod_diameter: the rod (0.06 m) must be thinner than the "
-                                           "piston (0.06 m)\n",
+                at(kRodDiameterLine, 17) + ": geometry.rod_diameter: expected a rod thinner than the piston, < "
+                                           "geometry.piston_diameter = 0.06 m, got 0.06 m\n",
                 0),
             0u);
   EXPECT_EQ(with_line(kVapourPressureLine, "  vapour_pressure: 1.1 bar"),
-            at(kVapourPressureLine, 20) + ": fluid.vapour_pressure: the vapour pressure (110000 Pa) must be below the "
-                                          "saturation pressure (101325 Pa)");
+            at(kVapourPressureLine, 20) + ": fluid.vapour_pressure: expected below fluid.saturation_pressure = "
+                                          "101325 Pa (absolute), got 110000 Pa");
   EXPECT_EQ(with_line(kGasFractionLine, "  gas_fraction: 25 %"),
-            at(kGasFractionLine, 17) + ": fluid.gas_fraction: expected a dimensionless number in [0, 0.2], got '25 %'");
+            at(kGasFractionLine, 17) + ": fluid.gas_fraction: expected 0 <= X_g0 <= 0.2 (a dilute gas in the oil, "
+                                       "docs/theory/damper.md#oil-and-air), got 0.25");
   EXPECT_EQ(with_line(kEccentricityLine, "  eccentricity: 1.5"),
             at(kEccentricityLine, 17) + ": leakage.eccentricity: expected a dimensionless number in [0, 1], got '1.5'");
   EXPECT_EQ(with_line(kPistonMassLine, "  piston_mass: 1 kg"),
-            at(kPistonMassLine, 16) + ": end_joints.piston_mass: expected 0 (massless joints) or >= 3 kg (the rod "
-                                      "alone weighs that), got 1 kg");
+            at(kPistonMassLine, 16) + ": end_joints.piston_mass: expected 0 while end_joints.enabled is false (a "
+                                      "piston mass needs the end joints), got 1 kg");
   const std::string poly = with_text("type: hydraulic\nfluid:\n  gas_polytropic_index: 0.9\n");
-  EXPECT_EQ(poly, at(3, 25) + ": fluid.gas_polytropic_index: expected a dimensionless number >= 1, got '0.9'");
+  EXPECT_EQ(poly, at(3, 25) + ": fluid.gas_polytropic_index: expected n >= 1 (1 isothermal, 1.4 adiabatic air), got 0.9");
   EXPECT_EQ(with_text("type: hydraulic\ngeometry:\n  piston_width: 0.3 m\n"),
-            at(3, 17) + ": geometry.piston_width: the piston (0.3 m) must be narrower than the tube is long (0.26 m)");
+            at(3, 17) + ": geometry.piston_width: expected a piston narrower than the tube is long, < "
+                        "geometry.tube_length = 0.26 m, got 0.3 m");
   EXPECT_EQ(with_text("type: hydraulic\nreservoir:\n  bag_precharge_volume: 50 cm^3\n"),
-            at(3, 25) + ": reservoir.bag_precharge_volume: the air bags (0.0001 m^3 in all) must hold more than the "
-                        "rod volume at mid-stroke, A_r (L_t - W_p)/2 = 0.00010583240251780618 m^3 "
-                        "(docs/theory/damper.md#reservoir-and-check-valve, eq. 47)");
+            at(3, 25) + ": reservoir.bag_precharge_volume: expected air bags holding more than the rod volume at "
+                        "mid-stroke, bag_count * bag_precharge_volume > A_r (L_t - W_p)/2 = 0.000105832 m^3 (eq. 47); "
+                        "the bags hold 0.0001 m^3 in all, got 5e-05 m^3");
   EXPECT_EQ(with_text("type: hydraulic\nfluid:\n  viscosity_2: 20 cSt\n"),
-            at(3, 16) + ": fluid.viscosity_2: the viscosity must fall as the temperature rises: 1.5e-05 m^2/s at "
-                        "313.15 K, 2e-05 m^2/s at 373.15 K");
+            at(3, 16) + ": fluid.viscosity_2: expected a viscosity that falls as the temperature rises (Walther "
+                        "slope > 0) from viscosity_1 = 1.5e-05 m^2/s at 313.15 K to 373.15 K, got 2e-05 m^2/s");
   EXPECT_EQ(with_text("type: hydraulic\nrelief_valves:\n  base_compression: {length: 40 mm}\n"),
-            at(3, 30) + ": relief_valves.base_compression.length: l/d = 13.33 is beyond 10: long orifices are out of "
-                        "scope (docs/theory/damper.md#flow-number); shorten it to <= 0.03 m or widen the diameter");
+            at(3, 30) + ": relief_valves.base_compression.length: expected l/d <= 10, a length <= 0.03 m at this "
+                        "diameter (long orifices are out of the model's scope, docs/theory/damper.md#flow-number); "
+                        "shorten it or widen the diameter, got 0.04 m (l/d = 13.3333)");
 }
 
 TEST_F(DamperFileErrors, OddInputGivesInputErrorsNeverACrash) {
@@ -441,6 +451,191 @@ TEST_F(DamperFileErrors, CrackingForceIgnoredWarns) {
   EXPECT_EQ(d.warnings[0].text(),
             at(4, 21) + ": relief_valves.piston_rebound.cracking_force: ignored: cracking_pressure_difference is given");
   EXPECT_EQ(hydraulic(d).relief.piston_rebound.cracking_pressure_difference, 80e5);
+}
+
+
+// ---- each rule is the model's: the loader reports what HydraulicDamper::check finds ----
+
+/// A value written so that it reads back to exactly `v` [SI].
+std::string exact(double v) {
+  std::ostringstream o;
+  o << std::setprecision(17) << v;
+  return o.str();
+}
+
+/// Loads `type: hydraulic` with `yaml` below it: the diagnostics (errors, else warnings).
+struct Loaded {
+  std::vector<Diagnostic> errors;
+  std::vector<Diagnostic> warnings;
+};
+Loaded load_text(const fs::path& file, const std::string& yaml) {
+  write(file, "type: hydraulic\n" + yaml);
+  try {
+    return {{}, load_damper_file(file).warnings};
+  } catch (const InputError& e) {
+    return {e.diagnostics(), {}};
+  }
+}
+
+class DamperRules : public ::testing::Test {
+ protected:
+  void SetUp() override { file_ = temp_dir() / "damper.yaml"; }
+  /// Loads `yaml` and checks that the loader rejects it exactly when the model rejects
+  /// `model`; when it does, that the first error is at `line`:`column` of `key_path`.
+  Loaded expect_as_model(const std::string& yaml, const HydraulicDamperParams& model, int line, int column,
+                         const std::string& key_path) {
+    SCOPED_TRACE(yaml);
+    const Loaded l = load_text(file_, yaml);
+    const bool model_rejects = !damper::HydraulicDamper::check(model).empty();
+    bool constructs = true;
+    try {
+      damper::HydraulicDamper d(model);
+    } catch (const std::invalid_argument&) {
+      constructs = false;
+    }
+    EXPECT_EQ(constructs, !model_rejects);
+    EXPECT_EQ(!l.errors.empty(), model_rejects);
+    if (!l.errors.empty() && model_rejects) {
+      EXPECT_EQ(l.errors.front().where.file, file_.string());
+      EXPECT_EQ(l.errors.front().where.line, line);
+      EXPECT_EQ(l.errors.front().where.column, column);
+      EXPECT_EQ(l.errors.front().key_path, key_path);
+      EXPECT_EQ(l.errors.front().message, damper::HydraulicDamper::check(model).front().message());
+    }
+    return l;
+  }
+  fs::path file_;
+};
+
+TEST_F(DamperRules, TanhCoefficientIsRejectedBelowAtanhOf095AtItsKey) {
+  // Before: the loader warned below 1.832, the model rejected below 1.8318 (so [1.8318, 1.832)
+  // warned and ran, and below 1.8318 the loader passed what the model then refused without a
+  // line). Now one rule, tanh(C_b) >= 0.95, an error at the key.
+  const double bound = std::atanh(0.95);
+  for (const double c : {1.5, 1.8, std::nextafter(bound, 0.0), bound, std::nextafter(bound, 2.0), 1.8318, 1.8319,
+                         1.832, 1.9}) {
+    HydraulicDamperParams p;
+    p.flow_law.tanh_coefficient = c;
+    const Loaded l = expect_as_model("flow_law:\n  tanh_coefficient: " + exact(c) + "\n", p, 3, 21,
+                                     "flow_law.tanh_coefficient");
+    EXPECT_TRUE(l.warnings.empty()) << c;  // no warning left for this rule
+    EXPECT_EQ(l.errors.empty(), c >= bound) << exact(c);
+  }
+  HydraulicDamperParams weak;
+  weak.flow_law.tanh_coefficient = 1.8;
+  EXPECT_EQ(load_text(file_, "flow_law:\n  tanh_coefficient: 1.8\n").errors.front().text(),
+            file_.string() + ":3:21: flow_law.tanh_coefficient: expected C_b >= atanh(0.95) = 1.83178 so that "
+                             "tanh(C_b) >= 0.95 at the critical flow number (eq. 8), got 1.8 (tanh(C_b) = 0.946806)");
+}
+
+TEST_F(DamperRules, ClassBandIsOneRuleForTheWarningAndTheForcedClasses) {
+  // l/d of orifice3 with d = 1 mm. Before: the warning band was |l/d - 2| <= 0.1 in the loader,
+  // < 0.1 in the model's near_class_boundary; a forced thin class warned from 2.1 (loader) and
+  // was rejected above 2.1 (model); a forced short class warned to 1.9 and was rejected below.
+  for (const double length_mm : {1.85, 1.9, 1.95, 2.0, 2.05, 2.1, 2.15}) {
+    const double ratio = length_mm * 1e-3 / 1e-3;
+    for (const auto& [name, forced] : {std::pair{"auto", damper::OrificeClass::automatic},
+                                       std::pair{"thin_bladed", damper::OrificeClass::thin_bladed},
+                                       std::pair{"short", damper::OrificeClass::short_tube}}) {
+      SCOPED_TRACE(std::string(name) + " at " + exact(length_mm) + " mm");
+      HydraulicDamperParams p;
+      p.orifice3 = {1e-3, length_mm * 1e-3, forced};
+      const Loaded l = expect_as_model("orifice3:\n  diameter: 1 mm\n  length: " + exact(length_mm * 1e-3) +
+                                           " m\n  class: " + name + "\n",
+                                       p, 4, 11, "orifice3.length");
+      if (forced == damper::OrificeClass::automatic) {
+        EXPECT_TRUE(l.errors.empty());
+        EXPECT_EQ(l.warnings.size(), damper::near_class_boundary(ratio) ? 1u : 0u);
+      } else {
+        EXPECT_TRUE(l.warnings.empty());
+      }
+    }
+  }
+  // The band's ends are in it, and are where either class may be forced.
+  EXPECT_TRUE(damper::near_class_boundary(1.9));
+  EXPECT_TRUE(damper::near_class_boundary(2.1));
+  EXPECT_FALSE(damper::near_class_boundary(std::nextafter(2.1, 3.0)));
+  EXPECT_FALSE(damper::near_class_boundary(std::nextafter(1.9, 0.0)));
+  HydraulicDamperParams thin_at_end;
+  thin_at_end.orifice3 = {1e-3, 2.1e-3, damper::OrificeClass::thin_bladed};
+  EXPECT_TRUE(damper::HydraulicDamper::check(thin_at_end).empty());
+}
+
+TEST_F(DamperRules, CheckValveAndReliefValvesKeepTheThinBladedBound) {
+  // Before: the loader only warned from l/d = 2 for the check valve and checked l/d <= 10 for the
+  // relief valves, while the model (a thin-bladed valve) rejected l/d > 2.1 when it was built.
+  HydraulicDamperParams warned;
+  warned.check_valve.length = 8.2e-3;  // d = 4 mm: l/d = 2.05
+  const Loaded w = expect_as_model("check_valve:\n  length: 8.2 mm\n", warned, 3, 11, "check_valve.length");
+  ASSERT_EQ(w.warnings.size(), 1u);
+  EXPECT_EQ(w.warnings[0].key_path, "check_valve.length");
+  HydraulicDamperParams too_long;
+  too_long.check_valve.length = 10e-3;  // l/d = 2.5
+  expect_as_model("check_valve:\n  length: 10 mm\n", too_long, 3, 11, "check_valve.length");
+  HydraulicDamperParams relief;
+  relief.relief.piston_rebound.enabled = true;
+  relief.relief.piston_rebound.length = 9e-3;  // d = 3 mm: l/d = 3
+  const Loaded r = expect_as_model("relief_valves:\n  piston_rebound:\n    enabled: true\n    length: 9 mm\n", relief,
+                                   5, 13, "relief_valves.piston_rebound.length");
+  ASSERT_FALSE(r.errors.empty());
+  EXPECT_NE(r.errors.front().message.find("l/d <= 2.1"), std::string::npos) << r.errors.front().message;
+}
+
+TEST_F(DamperRules, FluidBoundsAreTheModels) {
+  // Before: the loader's bounds were gas_fraction in [0, 0.2], n >= 1, gas_density > 0,
+  // c_T >= 0, nu > 0.3e-6 m^2/s; the model's X_g0 < 1, n > 0, rho_g0 >= 0, c_T finite,
+  // nu > (1 - 0.7) 1e-6 m^2/s (one ulp apart). Now the model's rule alone, at the key.
+  const double nu_min = (1.0 - 0.7) * 1e-6;
+  struct Case {
+    std::string key;
+    double value;
+    void (*set)(damper::FluidParams&, double);
+    int column;
+  };
+  const std::vector<Case> cases{
+      {"gas_fraction", 0.2, [](damper::FluidParams& f, double v) { f.gas_fraction = v; }, 17},
+      {"gas_fraction", std::nextafter(0.2, 1.0), [](damper::FluidParams& f, double v) { f.gas_fraction = v; }, 17},
+      {"gas_polytropic_index", 1.0, [](damper::FluidParams& f, double v) { f.gas_polytropic_index = v; }, 25},
+      {"gas_polytropic_index", 0.999, [](damper::FluidParams& f, double v) { f.gas_polytropic_index = v; }, 25},
+      {"gas_density", 0.0, [](damper::FluidParams& f, double v) { f.gas_density = v; }, 16},
+      {"gas_density", -1.0, [](damper::FluidParams& f, double v) { f.gas_density = v; }, 16},
+      {"hayward_temperature_coefficient", 0.0,
+       [](damper::FluidParams& f, double v) { f.hayward_temperature_coefficient = v; }, 36},
+      {"hayward_temperature_coefficient", -0.001,
+       [](damper::FluidParams& f, double v) { f.hayward_temperature_coefficient = v; }, 36},
+      // viscosity_2 (at the higher temperature): the viscosity still falls at its bound.
+      {"viscosity_2", 0.3e-6, [](damper::FluidParams& f, double v) { f.viscosity_2 = v; }, 16},
+      {"viscosity_2", nu_min, [](damper::FluidParams& f, double v) { f.viscosity_2 = v; }, 16},
+      {"viscosity_2", std::nextafter(nu_min, 1.0), [](damper::FluidParams& f, double v) { f.viscosity_2 = v; }, 16},
+  };
+  for (const Case& c : cases) {
+    HydraulicDamperParams p;
+    c.set(p.fluid, c.value);
+    const std::string unit = c.key.starts_with("viscosity") ? " m^2/s"
+                             : c.key == "gas_density"       ? " kg/m^3"
+                             : c.key.starts_with("hayward") ? " 1/K"
+                                                            : "";
+    expect_as_model("fluid:\n  " + c.key + ": " + exact(c.value) + unit + "\n", p, 3, c.column, "fluid." + c.key);
+  }
+}
+
+TEST_F(DamperRules, MaxwellKneeWidthBoundIsTheModels) {
+  // Before: `>=` in the loader and `!(w < 2 v_b)` in the model, written twice.
+  for (const double w : {0.0199, 0.02, 0.0201}) {
+    damper::MaxwellDamperParams p;
+    p.bilinear.knee_width = w;
+    write(file_, "type: maxwell\ndashpot:\n  knee_width: " + exact(w) + " m/s\n");
+    const std::string e = error_of([&] { load_damper_file(file_); });
+    bool model_ok = true;
+    try {
+      damper::MaxwellDamper d(p);
+    } catch (const damper::ParameterError& x) {
+      model_ok = false;
+      EXPECT_EQ(x.field(), "bilinear.knee_width");
+      EXPECT_EQ(e, file_.string() + ":3:15: dashpot.knee_width: " + x.message());
+    }
+    EXPECT_EQ(e == "no error", model_ok) << w << ": " << e;
+  }
 }
 
 }  // namespace

@@ -111,3 +111,29 @@ TEST(VehicleLoaderErrors, AtRestNeedsFixedWheelsets) {
     else expect_error_at(found, speed_line, "speed: V = 0 m/s with free wheelsets");
   }
 }
+
+// The rules of a yaw damper's model are checked once, by the model, and reported at the
+// damper's own key (not at the element's `type:`, and not twice).
+TEST(VehicleLoaderErrors, YawDamperModelErrorAtTheDampersKey) {
+  std::vector<std::string> l = kBase;
+  l.push_back("    - {name: yd, type: yaw_damper, from: lower, to: upper, "
+              "damper: {type: hydraulic, orifice3: {diameter: 0.4 mm, length: 5 mm}}}");  // line 14
+  const std::vector<input::Diagnostic> found = errors(text(l));
+  ASSERT_EQ(found.size(), 1u) << found.front().text();
+  EXPECT_EQ(found[0].key_path, "bogie.elements[1].damper.orifice3.length");
+  EXPECT_EQ(found[0].where.line, 14);
+  EXPECT_NE(found[0].message.find("expected l/d <= 10"), std::string::npos) << found[0].message;
+  EXPECT_NE(found[0].message.find("got 0.005 m (l/d = 12.5)"), std::string::npos) << found[0].message;
+}
+
+// A rule only the element's model has (a bump stop's forces increasing) is reported at its key.
+TEST(VehicleLoaderErrors, ElementModelErrorAtItsKey) {
+  std::vector<std::string> l = kBase;
+  l.push_back("    - {name: bs, type: bump_stop, from: lower, to: upper, axis: y, clearance: 10 mm, "
+              "penetrations: [5 mm, 10 mm], forces: [10 kN, 5 kN]}");  // line 14
+  const std::vector<input::Diagnostic> found = errors(text(l));
+  ASSERT_EQ(found.size(), 1u) << found.front().text();
+  EXPECT_EQ(found[0].key_path, "bogie.elements[1].forces");
+  EXPECT_EQ(found[0].where.line, 14);
+  EXPECT_EQ(found[0].message, "expected increasing >= 0, got 5000 (entry 1)");
+}

@@ -66,7 +66,9 @@ struct ElementParams {
 };
 
 /// Builds the element; `line_ij` is p_TMj − p_TMi nominal [m] (yaw damper axis).
-/// Throws std::invalid_argument naming the element, the field and the value.
+/// Throws damper::ParameterError naming the element and the field (the element's key,
+/// e.g. "forces[1]", or "damper.orifice3.diameter" for its damper's parameter) with the
+/// value, or std::invalid_argument for a yaw damper whose end points coincide.
 std::unique_ptr<Element> make_element(const ElementParams& params, const Eigen::Vector3d& line_ij);
 
 }  // namespace raildyn::vehicle

@@ -1,6 +1,8 @@
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "damper/parameter_error.hpp"
 
 #include "vehicle/force_elements/bilinear_damper.hpp"
 #include "vehicle/force_elements/bump_stop.hpp"
@@ -12,11 +14,10 @@ namespace raildyn::vehicle {
 
 namespace {
 
+std::string element_name(const ElementParams& e) { return "force element '" + e.name + "' (" + e.type + ")"; }
+
 [[noreturn]] void bad(const ElementParams& e, const std::string& field, const std::string& what, double value) {
-  std::ostringstream o;
-  o << "force element '" << e.name << "' (" << e.type << "): " << field << ": expected " << what << ", got "
-    << value;
-  throw std::invalid_argument(o.str());
+  throw damper::ParameterError(element_name(e), field, damper::expected_got(what, value));
 }
 
 void check_non_negative(const ElementParams& e, const std::string& field, const Eigen::Vector3d& v) {
@@ -61,8 +62,10 @@ std::unique_ptr<Element> make_element(const ElementParams& e, const Eigen::Vecto
   }
   try {
     return std::make_unique<YawDamper>(std::get<YawDamperParams>(e.params), line_ij);
+  } catch (const damper::ParameterError& x) {  // the damper's field, below the element's `damper`
+    throw damper::ParameterError(element_name(e), "damper." + x.field(), x.message());
   } catch (const std::invalid_argument& x) {
-    throw std::invalid_argument("force element '" + e.name + "' (" + e.type + "): " + x.what());
+    throw std::invalid_argument(element_name(e) + ": " + x.what());
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -11,6 +12,7 @@
 #include "scenarios/kinds/curving/safety_criteria.hpp"
 #include "scenarios/kinds/time_domain/time_domain_loader.hpp"
 #include "scenarios/kinds/track/track_loader.hpp"
+#include "track/layout.hpp"
 #include "scenarios/vehicle_run/vehicle_input.hpp"
 
 namespace raildyn::curving {
@@ -23,12 +25,26 @@ using input::Kind;
 
 void read_curve(input::Reader& r, CurveGeometry& c) {
   r.field("radius", c.radius, Kind::length, Check::positive());
-  if (c.radius > 0.0 && c.radius < 10.0) r.error("radius", fmt::format("expected >= 10 m, got {:g} m", c.radius));
   r.choice("turn", c.left, std::array{Choice<bool>{"left", true}, Choice<bool>{"right", false}});
   r.field("cant", c.cant, Kind::length, Check::in_range(0.0, 0.25));
   r.field("transition_length", c.transition_length, Kind::length, Check::positive());
   r.field("arc_length", c.arc_length, Kind::length, Check::positive());
   r.optional("approach_length", c.approach_length, Kind::length, Check::positive());
+  if (!(c.radius > 0.0 && c.transition_length > 0.0 && c.arc_length > 0.0 && c.approach_length > 0.0)) return;
+  // The layout's rules (a radius >= 10 m, ...) are the track model's: report them at the curve's keys.
+  try {
+    (void)c.layout();
+  } catch (const track::LayoutError& e) {
+    // Segments: approach, transition, arc, transition, approach (CurveGeometry::layout).
+    static constexpr std::array<const char*, 5> kLengths{"approach_length", "transition_length", "arc_length",
+                                                         "transition_length", "approach_length"};
+    const std::string& f = e.field();
+    const std::size_t i = f.starts_with("segments[") ? std::stoul(f.substr(9)) : 0;  // "segments[2].cant" -> 2
+    const std::string key = f.ends_with(".curvature") ? "radius"
+                            : f.ends_with(".cant")    ? "cant"
+                                                      : kLengths[std::min<std::size_t>(i, 4)];
+    r.error(key, e.message());
+  }
 }
 
 void read_variant(input::Reader& root, input::Reader& vehicle, const std::filesystem::path& file,

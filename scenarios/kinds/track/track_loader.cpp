@@ -9,9 +9,11 @@
 
 #include <fmt/format.h>
 
+#include "scenarios/input/parameter_errors.hpp"
 #include "scenarios/kinds/contact/contact_loader.hpp"
 #include "track/band.hpp"
 #include "track/irregularity_file.hpp"
+#include "track/layout.hpp"
 
 namespace raildyn::track_setup {
 namespace {
@@ -65,8 +67,11 @@ std::optional<track::Layout> read_layout(input::Reader& root, TrackSetup& s) {
   for (auto& item : items) segments.push_back(read_segment(item));
   try {
     return track::Layout(std::move(segments));
-  } catch (const std::invalid_argument& e) {
-    layout.error("segments", e.what());
+  } catch (const track::LayoutError& e) {
+    // The segment's field at its key; the curvature is given as `radius`.
+    std::string field = e.field();
+    if (field.ends_with(".curvature")) field.replace(field.size() - 9, 9, "radius");
+    input::error_at_path(layout, field, e.message());
     return std::nullopt;
   }
 }
@@ -82,8 +87,11 @@ void read_band(input::Reader& irr, TrackSetup& s) {
   auto band = irr.child("band");
   band.optional("lambda_min", s.generation.band.lambda_min, Kind::length, Check::positive());
   band.optional("lambda_max", s.generation.band.lambda_max, Kind::length, Check::positive());
-  if (!(s.generation.band.lambda_max > s.generation.band.lambda_min))
-    band.error("lambda_max", fmt::format("expected lambda_max > lambda_min = {} m", s.generation.band.lambda_min));
+  try {
+    track::validate(s.generation.band);  // the model's rule, 0 < lambda_min < lambda_max
+  } catch (const std::invalid_argument& e) {
+    band.error("lambda_max", e.what());
+  }
 }
 
 void warn_validity(input::Reader& irr, const track::Psd& psd, const track::WavelengthBand& band) {
