@@ -30,6 +30,12 @@ struct ModelOptions {
   double gravity = 9.81;  ///< g [m/s²] > 0
 };
 
+/// A yaw-damper characteristic the vehicle offers by name (its file's `yaw_damper_variants:`).
+struct YawDamperVariant {
+  std::string name;
+  DamperModelParams model;
+};
+
 struct VehicleParams {
   std::string name;
   std::vector<BodyParams> bodies;
@@ -37,6 +43,11 @@ struct VehicleParams {
   std::vector<ElementParams> elements;
   WheelRailParams wheel_rail;
   ModelOptions options;
+  /// Every variant the vehicle offers, each loaded once; the line dampers that take the
+  /// vehicle's choice (LineDamperParams::takes_vehicle_variant) carry the one named
+  /// `yaw_damper_variant` (with_yaw_damper_variant substitutes another).
+  std::vector<YawDamperVariant> yaw_damper_variants;
+  std::string yaw_damper_variant;  ///< empty: the vehicle names no choice
 };
 
 /// Lowest speed at which creepages are defined [m/s] (docs/theory/vehicle.md#wheel-rail-forces: creepages undefined below 1 m/s).

@@ -14,6 +14,7 @@
 #include "scenarios/input/damper_loader.hpp"
 #include "scenarios/input/parameter_errors.hpp"
 #include "scenarios/input/wheelrail_reader.hpp"
+#include "vehicle/yaw_damper_variants.hpp"
 
 namespace raildyn::input {
 namespace {
@@ -23,7 +24,9 @@ namespace wr = raildyn::wheelrail;
 
 constexpr std::array<Choice<int>, 3> kAxes{{{"x", 0}, {"y", 1}, {"z", 2}}};
 constexpr std::array<std::string_view, 6> kElementTypes{"spring_damper", "bushing",   "anti_roll_bar",
-                                                        "bilinear_damper", "bump_stop", "yaw_damper"};
+                                                        "bilinear_damper", "bump_stop", "line_damper"};
+// The former name of `line_damper`, read with a warning for one release (it named the use, not the model).
+constexpr std::string_view kFormerLineDamperType = "yaw_damper";
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -158,13 +161,19 @@ std::optional<v::ElementParams> read_element(Reader& r, const Points& points,
     e.params = b;
   } else if (e.type == "bump_stop") {
     e.params = read_bump_stop(r);
-  } else if (e.type == "yaw_damper") {
-    v::YawDamperParams y;
+  } else if (e.type == "line_damper" || e.type == kFormerLineDamperType) {
+    if (e.type == kFormerLineDamperType) {
+      r.warn("type", "the element type `yaw_damper` is now `line_damper` (a damper model along a line); the former "
+                     "name is read for one release");
+      e.type = "line_damper";
+    }
+    v::LineDamperParams y;
     if (r.has("damper")) {
       Reader d = r.component("damper");
       read_damper(d, y.model);
     } else if (yaw_default) {
       y.model = *yaw_default;
+      y.takes_vehicle_variant = true;
     } else {
       r.error("damper", "missing key: give the damper component (a file or a mapping), or the vehicle's "
                         "yaw_damper: choice");
@@ -235,31 +244,31 @@ void place(const Points& points, const std::vector<v::ElementParams>& elements, 
   }
 }
 
-/// `yaw_damper: <variant>` choosing one of `yaw_damper_variants: {name: component, ...}`.
-std::optional<DamperParams> read_yaw_damper_choice(Reader& r) {
+/// `yaw_damper_variants: {name: component, ...}`, every one loaded (into `out`), and
+/// `yaw_damper: <variant>` choosing the one the line dampers without a damper of
+/// their own carry: returned, empty without a choice.
+std::optional<DamperParams> read_yaw_damper_variants(Reader& r, v::VehicleParams& out) {
+  out.yaw_damper_variants.clear();
+  out.yaw_damper_variant.clear();
+  Reader variants = r.child("yaw_damper_variants");
+  for (const std::string& n : variants.keys()) {
+    Reader c = variants.component(n);
+    v::YawDamperVariant variant{n, {}};
+    read_damper(c, variant.model);
+    out.yaw_damper_variants.push_back(std::move(variant));
+  }
   if (!r.has("yaw_damper")) {
-    if (r.has("yaw_damper_variants"))
+    if (!out.yaw_damper_variants.empty())
       r.error("yaw_damper_variants", "give yaw_damper: naming one of these variants");
     return std::nullopt;
   }
-  std::string chosen;
-  r.field("yaw_damper", chosen);
-  Reader variants = r.child("yaw_damper_variants");
-  const std::vector<std::string> names = variants.keys();
-  std::optional<DamperParams> params;
-  for (const std::string& n : names) {
-    if (n != chosen) {
-      (void)variants.has(n);  // known, not loaded
-      continue;
-    }
-    Reader c = variants.component(n);
-    params.emplace();
-    read_damper(c, *params);
-  }
-  if (!params)
-    r.error("yaw_damper", fmt::format("unknown yaw damper '{}'; yaw_damper_variants has {}", chosen,
-                                      names.empty() ? std::string("none") : joined(names)));
-  return params;
+  r.field("yaw_damper", out.yaw_damper_variant);
+  for (const v::YawDamperVariant& variant : out.yaw_damper_variants)
+    if (variant.name == out.yaw_damper_variant) return variant.model;
+  const std::vector<std::string> names = v::yaw_damper_variant_names(out);
+  r.error("yaw_damper", fmt::format("unknown yaw damper '{}'; yaw_damper_variants has {}", out.yaw_damper_variant,
+                                    names.empty() ? std::string("none") : joined(names)));
+  return std::nullopt;
 }
 
 /// `creep_law: {type: ..., <that law's fields>}`; the material is the wheel_rail one.
@@ -370,7 +379,7 @@ void read_vehicle(Reader& reader, v::VehicleParams& params) {
   params.markers.clear();
   params.elements.clear();
   reader.optional("name", params.name);
-  const std::optional<DamperParams> yaw_default = read_yaw_damper_choice(reader);
+  const std::optional<DamperParams> yaw_default = read_yaw_damper_variants(reader, params);
 
   v::BodyParams carbody = read_body(reader.child("carbody"), v::BodyKind::rigid);
   carbody.name = "carbody";

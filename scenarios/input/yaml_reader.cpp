@@ -48,9 +48,16 @@ struct Scope {
   std::vector<std::pair<std::string, Resolved>> resolved;
 };
 
+/// Where an override stated in a file (Reader::add_overrides) was written.
+struct OverrideOrigin {
+  Location at;           ///< its value in the file
+  std::string key_path;  ///< its key there, e.g. "vehicle_overrides.wheel_rail.back_to_back"
+};
+
 struct OverrideState {
   Override assignment;
   bool used = false;
+  std::optional<OverrideOrigin> origin;  ///< empty for a `--set`
 };
 
 /// Shared by a root reader and every reader below it.
@@ -236,7 +243,7 @@ std::optional<Found> take(Scope& s, Context& c, std::string_view key) {
   for (auto& o : c.overrides) {
     if (o.assignment.path != path) continue;
     o.used = true;
-    Location at{fmt::format("--set {}={}", path, o.assignment.value), 0, 0};
+    Location at = o.origin ? o.origin->at : Location{fmt::format("--set {}={}", path, o.assignment.value), 0, 0};
     try {
       found = Found{YAML::Load(o.assignment.value), at};
     } catch (const YAML::Exception& e) {
@@ -403,7 +410,7 @@ Reader::Reader(std::shared_ptr<detail::Scope> scope, std::shared_ptr<detail::Con
 namespace {
 std::shared_ptr<Context> new_context(std::vector<Override> overrides) {
   auto c = std::make_shared<Context>();
-  for (auto& o : overrides) c->overrides.push_back({std::move(o), false});
+  for (auto& o : overrides) c->overrides.push_back({std::move(o), false, std::nullopt});
   return c;
 }
 }  // namespace
@@ -650,6 +657,23 @@ bool Reader::has(std::string_view key) {
                               [&](const detail::OverrideState& o) { return o.assignment.path == path; });
 }
 
+std::vector<Override> Reader::add_overrides(std::string_view key, std::string_view target) {
+  std::vector<Override> added;
+  if (!has(key)) return added;
+  Reader m = child(key);
+  std::vector<detail::OverrideState> stated;
+  for (const std::string& sub : m.keys()) {
+    std::string value;
+    m.field(sub, value);
+    Override o{std::string(target) + "." + sub, value};
+    added.push_back(o);
+    stated.push_back({std::move(o), false, detail::OverrideOrigin{where_of(*m.scope_, sub), m.key_path(sub)}});
+  }
+  // Before the `--set` ones: take() lets the last match win, so a `--set` of the same path wins.
+  context_->overrides.insert(context_->overrides.begin(), stated.begin(), stated.end());
+  return added;
+}
+
 void Reader::error(std::string_view key, std::string message) {
   add_error(*context_, where_of(*scope_, key), path_of(*scope_, key), std::move(message));
 }
@@ -688,8 +712,10 @@ void Reader::finish() {
   for (const auto& o : c.overrides) {
     if (o.used) continue;
     const auto near = nearest(o.assignment.path, c.known_paths);
-    add_error(c, Location{fmt::format("--set {}={}", o.assignment.path, o.assignment.value), 0, 0},
-              o.assignment.path,
+    add_error(c,
+              o.origin ? o.origin->at
+                       : Location{fmt::format("--set {}={}", o.assignment.path, o.assignment.value), 0, 0},
+              o.origin ? o.origin->key_path : o.assignment.path,
               fmt::format("unused override: no such key path{}",
                           near ? fmt::format(" (did you mean '{}'?)", *near) : std::string()));
   }

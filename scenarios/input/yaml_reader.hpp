@@ -154,6 +154,12 @@ class Reader {
   /// and as read, so it is never reported unknown: a loader that asks about a key and
   /// then does not read it has decided so (e.g. two exclusive keys, with an error()).
   [[nodiscard]] bool has(std::string_view key);
+  /// The mapping `key:` of this one as overrides stated in the file (a scenario's
+  /// `vehicle_overrides:`): each `sub.path: value` becomes the override
+  /// `<target>.sub.path=value` for the values read after this call, weaker than a
+  /// `--set` of the same path. A value's error, or an override that matches no key,
+  /// is reported at its line under `key`. Returns the overrides added.
+  std::vector<Override> add_overrides(std::string_view key, std::string_view target);
   /// Records an error about `key` at the place its value came from (or this mapping).
   void error(std::string_view key, std::string message);
   /// Like error(), but throws InputError (with every error so far) at once, for

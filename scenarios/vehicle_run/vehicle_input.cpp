@@ -1,19 +1,24 @@
 #include "scenarios/vehicle_run/vehicle_input.hpp"
 
-#include "scenarios/input/vehicle_loader.hpp"
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "vehicle/yaw_damper_variants.hpp"
 
 namespace raildyn::vehicle_run {
 
-std::vector<std::string> variant_names(input::Reader& vehicle) { return vehicle.child("yaw_damper_variants").keys(); }
-
-vehicle::VehicleParams read_vehicle_variant(const std::filesystem::path& file, std::vector<input::Override> overrides,
-                                            const std::string& variant) {
-  overrides.push_back({"vehicle.yaw_damper", variant});
-  input::Reader again = input::Reader::open(file, std::move(overrides));
-  input::Reader vehicle_reader = again.component("vehicle");
-  vehicle::VehicleParams p;
-  input::read_vehicle(vehicle_reader, p);
-  return p;
+std::optional<vehicle::VehicleParams> vehicle_with_variant(input::Reader& root, std::string_view key,
+                                                           const vehicle::VehicleParams& vehicle,
+                                                           const std::string& variant) {
+  const std::vector<std::string> known = vehicle::yaw_damper_variant_names(vehicle);
+  if (std::find(known.begin(), known.end(), variant) == known.end()) {
+    root.error(key, fmt::format("unknown variant '{}': the vehicle's yaw_damper_variants has {}", variant,
+                                known.empty() ? std::string("none") : fmt::format("{}", fmt::join(known, ", "))));
+    return std::nullopt;
+  }
+  return vehicle::with_yaw_damper_variant(vehicle, variant);
 }
 
 std::vector<std::string> split_names(const std::string& text) {

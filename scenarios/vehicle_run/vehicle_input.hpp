@@ -1,9 +1,12 @@
 #pragma once
-// The vehicle of a scenario: its `vehicle:` component, or one of the vehicle
-// file's yaw-damper variants (`yaw_damper_variants:` of the vehicle file).
+// The vehicle of a scenario: its `vehicle:` component, with one of the vehicle
+// file's yaw-damper variants (`yaw_damper_variants:`) substituted where the
+// scenario names one. The vehicle is read once; every variant is in it as data
+// (vehicle/yaw_damper_variants.hpp).
 
-#include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scenarios/input/yaml_reader.hpp"
@@ -15,13 +18,11 @@ namespace raildyn::vehicle_run {
 /// `variants:` list, like a body's `free:` list).
 std::vector<std::string> split_names(const std::string& text);
 
-/// The variant names the vehicle mapping offers (its `yaw_damper_variants:` keys).
-std::vector<std::string> variant_names(input::Reader& vehicle);
-
-/// The vehicle with `yaw_damper: <variant>`: the scenario `file` re-opened with
-/// the user's `overrides` and `vehicle.yaw_damper=<variant>`, its `vehicle:`
-/// read again. Throws input::InputError.
-vehicle::VehicleParams read_vehicle_variant(const std::filesystem::path& file,
-                                            std::vector<input::Override> overrides, const std::string& variant);
+/// `vehicle` with its yaw-damper variant `variant` substituted. An unknown name is
+/// recorded at `key` of `root` ("unknown variant '...': the vehicle's
+/// yaw_damper_variants has ..."); empty then.
+std::optional<vehicle::VehicleParams> vehicle_with_variant(input::Reader& root, std::string_view key,
+                                                           const vehicle::VehicleParams& vehicle,
+                                                           const std::string& variant);
 
 }  // namespace raildyn::vehicle_run

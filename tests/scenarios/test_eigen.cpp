@@ -55,7 +55,7 @@ const Mode& mode_named(const ModalAnalysis& m, const std::string& name) {
 /// The hs_emu car with each yaw damper replaced by `model`.
 vehicle::VehicleParams with_yaw_dampers(vehicle::VehicleParams p, const vehicle::DamperModelParams& model) {
   for (vehicle::ElementParams& e : p.elements)
-    if (auto* yd = std::get_if<vehicle::YawDamperParams>(&e.params)) yd->model = model;
+    if (auto* yd = std::get_if<vehicle::LineDamperParams>(&e.params)) yd->model = model;
   return p;
 }
 
@@ -255,7 +255,7 @@ SpeedAnalysis bounce_and_pitch(const std::string& file, std::vector<input::Overr
   p.bodies.at(0).free = {false, false, true, false, true, false};  // the carbody
   std::erase_if(p.elements, [](const vehicle::ElementParams& e) {
     return std::holds_alternative<vehicle::BilinearDamperParams>(e.params) ||
-           std::holds_alternative<vehicle::YawDamperParams>(e.params);
+           std::holds_alternative<vehicle::LineDamperParams>(e.params);
   });
   for (vehicle::ElementParams& e : p.elements)
     if (auto* s = std::get_if<vehicle::SpringDamperParams>(&e.params)) {

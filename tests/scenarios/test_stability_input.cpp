@@ -1,5 +1,6 @@
-// Bad input to the hunting kinds (`stability`, `comparison`) is reported with
-// file:line, the key, the value found and what was expected, before anything runs.
+// Bad input to the hunting kinds (`stability`, `hunting_comparison`) is reported
+// with file:line, the key, the value found and what was expected, before anything
+// runs; their vehicle is read once and each variant's built from it.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -110,6 +111,46 @@ TEST(StabilityInput, VehicleOverrideReachesTheVehicle) {
   // a --set wins over the scenario's override
   const LoadedScenario l2 = load_scenario(file, {{"vehicle.wheel_rail.back_to_back", "1355 mm"}});
   EXPECT_DOUBLE_EQ(std::get<stability::StabilityScenario>(l2.scenario).vehicle.wheel_rail.wheelset.back_to_back, 1.355);
+}
+
+// Variants are data: the vehicle is read once with every variant, so a `--set` of a
+// variant's damper reaches that variant whichever the vehicle's file chooses, the
+// added variant's too (a component like the vehicle's own), and the other variants
+// keep theirs.
+TEST(StabilityInput, ASetReachesEveryVariant) {
+  const auto file = write(temp_dir("stability_input") / "variants.yaml",
+                          "kind: hunting_comparison\n" + kVehicle +
+                              "variants: hydraulic maxwell_equivalent maxwell_fitted maxwell_typical\n"
+                              "added_variants: {maxwell_typical: " RAILDYN_SOURCE_DIR
+                              "/scenarios/data/dampers/maxwell_typical.yaml}\n"
+                              "bifurcation: {speeds: [300 km/h]}\n");
+  const LoadedScenario l = load_scenario(file, {{"vehicle.yaw_damper_variants.maxwell_equivalent.series_stiffness", "9 MN/m"},
+                                                {"added_variants.maxwell_typical.series_stiffness", "7 MN/m"}});
+  const auto& s = std::get<hunting_comparison::HuntingComparisonScenario>(l.scenario);
+  ASSERT_EQ(s.variants.size(), 4u);
+  auto stiffness = [&](std::size_t i) {
+    for (const vehicle::ElementParams& e : s.variants[i].vehicle.elements)
+      if (const auto* d = std::get_if<vehicle::LineDamperParams>(&e.params))
+        return std::get<damper::MaxwellDamperParams>(d->model).series_stiffness;
+    return 0.0;
+  };
+  EXPECT_EQ(s.variants[1].name, "maxwell_equivalent");
+  EXPECT_DOUBLE_EQ(stiffness(1), 9e6);
+  EXPECT_EQ(s.variants[3].name, "maxwell_typical");
+  EXPECT_DOUBLE_EQ(stiffness(3), 7e6);
+  EXPECT_NE(stiffness(2), 9e6);  // maxwell_fitted keeps its own
+  EXPECT_NE(stiffness(2), 7e6);
+}
+
+// An added variant may not take the name of one the vehicle has: reported at its key.
+TEST(StabilityInput, AnAddedVariantOfAnExistingNameIsRefused) {
+  const std::string e = load_error("added.yaml", "kind: hunting_comparison\n" + kVehicle +
+                                                     "variants: hydraulic\n"
+                                                     "added_variants: {maxwell_fitted: " RAILDYN_SOURCE_DIR
+                                                     "/scenarios/data/dampers/maxwell_typical.yaml}\n"
+                                                     "bifurcation: {speeds: [300 km/h]}\n");
+  EXPECT_NE(e.find("added.yaml:4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("added_variants.maxwell_fitted: the vehicle has a yaw_damper_variants entry"), std::string::npos) << e;
 }
 
 }  // namespace raildyn

@@ -170,7 +170,7 @@ inline VehicleParams hs_emu_car(const WheelRailParams& wr, ModelOptions o, CarOp
         damper::MaxwellDamperParams m;  // maxwell_equivalent target (docs/theory/vehicle.md#yaw-damper-target)
         m.bilinear = {750e3, 12e3, 40e3, 0.0};
         m.series_stiffness = 10e6;
-        v.elements.push_back({tag + "_yaw_damper", "yaw_damper", tag + "_yd_frame", tag + "_yd_body", YawDamperParams{m}});
+        v.elements.push_back({tag + "_yaw_damper", "yaw_damper", tag + "_yd_frame", tag + "_yd_body", LineDamperParams{m}});
       }
     }
   }

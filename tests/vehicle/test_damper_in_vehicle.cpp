@@ -65,7 +65,7 @@ TEST(DamperInVehicle, SameForceAsOnTheRigForTheSameStroke) {
   SpringDamperParams spring;
   spring.stiffness = {kMass * kOmega * kOmega, 0.0, 0.0};
   p.elements.push_back({"spring", "spring_damper", "anchor", "end", spring});
-  p.elements.push_back({"yaw_damper", "yaw_damper", "anchor", "end", YawDamperParams{hp}});
+  p.elements.push_back({"yaw_damper", "yaw_damper", "anchor", "end", LineDamperParams{hp}});
   const VehicleModel m(p);
   const std::size_t e = 1;
   const StateBlock& blk = m.element_blocks()[e];

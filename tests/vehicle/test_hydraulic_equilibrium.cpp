@@ -45,9 +45,9 @@ std::vector<double> fluid_masses(const VehicleModel& m, const Operating& op, con
 // at round-off (the pressure inverts ρ(P) once: 1e-16 relative in P).
 TEST(HydraulicEquilibrium, RestStateHasNoFlowAndKeepsTheFluidMass) {
   const VehicleParams p = input::load_vehicle_file(kVehicles + "hs_emu.yaml");
-  const auto yd = std::find_if(p.elements.begin(), p.elements.end(), [](const auto& e) { return e.type == "yaw_damper"; });
+  const auto yd = std::find_if(p.elements.begin(), p.elements.end(), [](const auto& e) { return e.type == "line_damper"; });
   ASSERT_NE(yd, p.elements.end());
-  const auto& params = std::get<damper::HydraulicDamperParams>(std::get<YawDamperParams>(yd->params).model);
+  const auto& params = std::get<damper::HydraulicDamperParams>(std::get<LineDamperParams>(yd->params).model);
   const damper::HydraulicDamper d(params);
   std::vector<double> z(d.num_states()), z_dot(d.num_states());
   d.initial_state(z);

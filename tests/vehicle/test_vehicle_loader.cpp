@@ -13,6 +13,7 @@
 #include "helpers.hpp"
 #include "scenarios/input/vehicle_loader.hpp"
 #include "vehicle/equilibrium.hpp"
+#include "vehicle/yaw_damper_variants.hpp"
 
 using namespace raildyn;
 using namespace raildyn::vehicle;
@@ -74,9 +75,9 @@ TEST(VehicleLoader, HsEmuHasTheSpecData) {
   // Four yaw dampers (docs/theory/vehicle.md#shipped-vehicles), the default variant `hydraulic` = production.yaml.
   int yaw = 0;
   for (const ElementParams& e : p.elements)
-    if (e.type == "yaw_damper") {
+    if (e.type == "line_damper") {
       ++yaw;
-      EXPECT_TRUE(std::holds_alternative<damper::HydraulicDamperParams>(std::get<YawDamperParams>(e.params).model));
+      EXPECT_TRUE(std::holds_alternative<damper::HydraulicDamperParams>(std::get<LineDamperParams>(e.params).model));
     }
   EXPECT_EQ(yaw, 4);
   // 15 elements per bogie: 4 primary springs, 4 primary dampers, 2 secondary
@@ -93,7 +94,7 @@ TEST(VehicleLoader, YawDamperVariantIsOneKey) {
   for (const char* variant : {"maxwell_equivalent", "maxwell_fitted"}) {
     const VehicleParams p = input::load_vehicle_file(kVehicles + "hs_emu.yaml", {{"yaw_damper", variant}});
     const auto& m = std::get<damper::MaxwellDamperParams>(
-        std::get<YawDamperParams>(element(p, "bogie1_yaw_damper_l").params).model);
+        std::get<LineDamperParams>(element(p, "bogie1_yaw_damper_l").params).model);
     if (std::string(variant) == "maxwell_equivalent") {
       EXPECT_DOUBLE_EQ(m.series_stiffness, 10e6);               // docs/theory/vehicle.md#yaw-damper-target: k_s 10 MN/m
       EXPECT_DOUBLE_EQ(m.bilinear.low_speed_damping, 750e3);    // c1 750 kN*s/m
@@ -101,6 +102,51 @@ TEST(VehicleLoader, YawDamperVariantIsOneKey) {
       EXPECT_NE(m.series_stiffness, 10e6);  // fitted to production's characterization, not the target itself
     }
   }
+}
+
+// Every variant is loaded with the vehicle, and a variant's vehicle is the loaded one with
+// that variant in the line dampers without a damper of their own: the same as reading the
+// file with `yaw_damper: <variant>`, element by element.
+TEST(VehicleLoader, AVariantByDataIsTheVariantReadFromTheFile) {
+  const VehicleParams p = input::load_vehicle_file(kVehicles + "hs_emu.yaml");
+  EXPECT_EQ(yaw_damper_variant_names(p),
+            (std::vector<std::string>{"hydraulic", "maxwell_equivalent", "maxwell_fitted"}));
+  EXPECT_EQ(p.yaw_damper_variant, "hydraulic");
+  const VehicleParams substituted = with_yaw_damper_variant(p, "maxwell_fitted");
+  const VehicleParams read = input::load_vehicle_file(kVehicles + "hs_emu.yaml", {{"yaw_damper", "maxwell_fitted"}});
+  EXPECT_EQ(substituted.yaw_damper_variant, "maxwell_fitted");
+  ASSERT_EQ(substituted.elements.size(), read.elements.size());
+  int line_dampers = 0;
+  for (std::size_t i = 0; i < read.elements.size(); ++i) {
+    const auto* a = std::get_if<LineDamperParams>(&substituted.elements[i].params);
+    const auto* b = std::get_if<LineDamperParams>(&read.elements[i].params);
+    ASSERT_EQ(a == nullptr, b == nullptr) << read.elements[i].name;
+    if (a == nullptr) continue;
+    ++line_dampers;
+    EXPECT_TRUE(a->takes_vehicle_variant);
+    const auto& ma = std::get<damper::MaxwellDamperParams>(a->model);
+    const auto& mb = std::get<damper::MaxwellDamperParams>(b->model);
+    EXPECT_EQ(ma.series_stiffness, mb.series_stiffness);
+    EXPECT_EQ(ma.bilinear.low_speed_damping, mb.bilinear.low_speed_damping);
+    EXPECT_EQ(ma.bilinear.high_speed_damping, mb.bilinear.high_speed_damping);
+  }
+  EXPECT_EQ(line_dampers, 4);
+  EXPECT_THROW((void)with_yaw_damper_variant(p, "maxwell_magic"), std::invalid_argument);
+}
+
+// A line damper with a damper of its own keeps it when a variant is substituted.
+TEST(VehicleLoader, ALineDamperWithItsOwnDamperKeepsIt) {
+  VehicleParams p = input::load_vehicle_file(kVehicles + "hs_emu.yaml");
+  auto own = std::find_if(p.elements.begin(), p.elements.end(), [](const auto& e) { return e.name == "bogie1_yaw_damper_l"; });
+  ASSERT_NE(own, p.elements.end());
+  auto& d = std::get<LineDamperParams>(own->params);
+  d.takes_vehicle_variant = false;  // as if the element had `damper:` (still the production damper)
+  const VehicleParams q = with_yaw_damper_variant(p, "maxwell_equivalent");
+  for (const ElementParams& e : q.elements)
+    if (const auto* l = std::get_if<LineDamperParams>(&e.params)) {
+      EXPECT_EQ(std::holds_alternative<damper::HydraulicDamperParams>(l->model), e.name == "bogie1_yaw_damper_l")
+          << e.name;
+    }
 }
 
 TEST(VehicleLoader, ManchesterV1HasTheSpecData) {
@@ -114,7 +160,7 @@ TEST(VehicleLoader, ManchesterV1HasTheSpecData) {
   ASSERT_EQ(stop.forces.size(), 8u);
   EXPECT_DOUBLE_EQ(stop.forces.back(), 230000.0);  // docs/theory/vehicle.md#shipped-vehicles: 230 000 N at 65 mm
   EXPECT_DOUBLE_EQ(stop.penetrations.back(), 0.040);  // 65 mm - 25 mm clearance
-  for (const ElementParams& e : p.elements) EXPECT_NE(e.type, "yaw_damper");  // no yaw dampers (docs/theory/vehicle.md#shipped-vehicles)
+  for (const ElementParams& e : p.elements) EXPECT_NE(e.type, "line_damper");  // no yaw dampers (docs/theory/vehicle.md#shipped-vehicles)
   EXPECT_DOUBLE_EQ(p.wheel_rail.wheelset.nominal_radius, 0.46);  // docs/theory/vehicle.md#shipped-vehicles: r0
   const VehicleModel model(p);
   EXPECT_EQ(model.num_z(), 0u);

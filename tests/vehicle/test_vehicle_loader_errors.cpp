@@ -81,8 +81,31 @@ TEST(VehicleLoaderErrors, MissingMass) {
 
 TEST(VehicleLoaderErrors, UnknownDamperType) {
   std::vector<std::string> l = kBase;
-  l.push_back("    - {name: yd, type: yaw_damper, from: lower, to: upper, damper: {type: magic}}");  // line 14
+  l.push_back("    - {name: yd, type: line_damper, from: lower, to: upper, damper: {type: magic}}");  // line 14
   expect_error_at(errors(text(l)), 14, "unknown damper type 'magic'");
+}
+
+// `yaw_damper` was the element type's name before `line_damper`: it still loads, as a
+// line damper, with a warning at its line that names the new type.
+TEST(VehicleLoaderErrors, FormerLineDamperTypeLoadsWithAWarning) {
+  std::vector<std::string> l = kBase;
+  l.push_back("    - {name: yd, type: yaw_damper, from: lower, to: upper, damper: " RAILDYN_SOURCE_DIR
+              "/scenarios/data/dampers/maxwell_equivalent.yaml}");  // line 14
+  input::Reader r = input::Reader::parse(text(l), "former.yaml");
+  vehicle::VehicleParams p;
+  input::read_vehicle(r, p);
+  r.finish();
+  int line_dampers = 0;
+  for (const vehicle::ElementParams& e : p.elements)
+    if (std::holds_alternative<vehicle::LineDamperParams>(e.params)) {
+      ++line_dampers;
+      EXPECT_EQ(e.type, "line_damper");
+    }
+  EXPECT_EQ(line_dampers, 4);  // two bogies, each mirrored (_l and _r)
+  ASSERT_FALSE(r.warnings().empty());
+  const std::string w = r.warnings().front().text();
+  EXPECT_NE(w.find("former.yaml:14:"), std::string::npos) << w;
+  EXPECT_NE(w.find("`yaw_damper` is now `line_damper`"), std::string::npos) << w;
 }
 
 TEST(VehicleLoaderErrors, AtRestNeedsFixedWheelsets) {
@@ -116,7 +139,7 @@ TEST(VehicleLoaderErrors, AtRestNeedsFixedWheelsets) {
 // damper's own key (not at the element's `type:`, and not twice).
 TEST(VehicleLoaderErrors, YawDamperModelErrorAtTheDampersKey) {
   std::vector<std::string> l = kBase;
-  l.push_back("    - {name: yd, type: yaw_damper, from: lower, to: upper, "
+  l.push_back("    - {name: yd, type: line_damper, from: lower, to: upper, "
               "damper: {type: hydraulic, orifice3: {diameter: 0.4 mm, length: 5 mm}}}");  // line 14
   const std::vector<input::Diagnostic> found = errors(text(l));
   ASSERT_EQ(found.size(), 1u) << found.front().text();

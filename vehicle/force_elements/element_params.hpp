@@ -46,16 +46,20 @@ struct BumpStopParams {
   std::vector<double> forces;        ///< compressive force there [N], increasing, >= 0
 };
 
-/// The damper model of a yaw damper (the same alternatives as a damper component file).
+/// The damper model of a line damper (the same alternatives as a damper component file).
 using DamperModelParams = std::variant<damper::HydraulicDamperParams, damper::MaxwellDamperParams>;
 
-/// A damper of `damper/` acting along the nominal line from marker i to marker j:
-/// stroke = e·(u_j − u_i) (> 0 in extension), force tension-positive.
-struct YawDamperParams {
+/// A damper of `damper/` (hydraulic or Maxwell) acting along the nominal line from
+/// marker i to marker j: stroke = e·(u_j − u_i) (> 0 in extension), force
+/// tension-positive. A yaw damper is one, between bogie frame and carbody.
+struct LineDamperParams {
   DamperModelParams model;
+  /// True when the element has no damper of its own and carries the vehicle's chosen
+  /// yaw-damper variant (VehicleParams::yaw_damper_variant), which a study may substitute.
+  bool takes_vehicle_variant = false;
 };
 
-using ElementKindParams = std::variant<SpringDamperParams, BilinearDamperParams, BumpStopParams, YawDamperParams>;
+using ElementKindParams = std::variant<SpringDamperParams, BilinearDamperParams, BumpStopParams, LineDamperParams>;
 
 struct ElementParams {
   std::string name;      ///< unique
@@ -65,10 +69,10 @@ struct ElementParams {
   ElementKindParams params;
 };
 
-/// Builds the element; `line_ij` is p_TMj − p_TMi nominal [m] (yaw damper axis).
+/// Builds the element; `line_ij` is p_TMj − p_TMi nominal [m] (a line damper's axis).
 /// Throws damper::ParameterError naming the element and the field (the element's key,
 /// e.g. "forces[1]", or "damper.orifice3.diameter" for its damper's parameter) with the
-/// value, or std::invalid_argument for a yaw damper whose end points coincide.
+/// value, or std::invalid_argument for a line damper whose end points coincide.
 std::unique_ptr<Element> make_element(const ElementParams& params, const Eigen::Vector3d& line_ij);
 
 }  // namespace raildyn::vehicle

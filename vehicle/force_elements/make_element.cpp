@@ -8,7 +8,7 @@
 #include "vehicle/force_elements/bump_stop.hpp"
 #include "vehicle/force_elements/element_params.hpp"
 #include "vehicle/force_elements/spring_damper.hpp"
-#include "vehicle/force_elements/yaw_damper.hpp"
+#include "vehicle/force_elements/line_damper.hpp"
 
 namespace raildyn::vehicle {
 
@@ -61,7 +61,7 @@ std::unique_ptr<Element> make_element(const ElementParams& e, const Eigen::Vecto
     return std::make_unique<BumpStop>(*s);
   }
   try {
-    return std::make_unique<YawDamper>(std::get<YawDamperParams>(e.params), line_ij);
+    return std::make_unique<LineDamper>(std::get<LineDamperParams>(e.params), line_ij);
   } catch (const damper::ParameterError& x) {  // the damper's field, below the element's `damper`
     throw damper::ParameterError(element_name(e), "damper." + x.field(), x.message());
   } catch (const std::invalid_argument& x) {

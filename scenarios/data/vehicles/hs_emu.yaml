@@ -11,7 +11,7 @@
 
 name: hs_emu
 
-# The yaw damper of every yaw_damper element, one characteristic for all
+# The yaw damper of every line_damper element, one characteristic for all
 # variants (docs/theory/vehicle.md#yaw-damper-target): c1 = 750 kN*s/m to the blow-off
 # at 0.016 m/s (12 kN), then c2 = 40 kN*s/m, series stiffness 10 MN/m.
 yaw_damper: hydraulic
@@ -70,7 +70,7 @@ bogie:
        stiffness: [0.16 MN/m, 0.16 MN/m, 0.19 MN/m], damping: [0 N*s/m, 0 N*s/m, 40 kN*s/m]}
     - {name: lateral_damper, type: bilinear_damper, from: secondary_lower, to: secondary_upper, axis: y,
        low_speed_damping: 58.8 kN*s/m, knee_velocity: 0.15 m/s, high_speed_damping: 6.1 kN*s/m}
-    - {name: yaw_damper, type: yaw_damper, from: yaw_damper_frame, to: yaw_damper_body}
+    - {name: yaw_damper, type: line_damper, from: yaw_damper_frame, to: yaw_damper_body}
     # The source gives no curve: free +-40 mm, then 5 MN/m (verify).
     - {name: lateral_bump_stop, type: bump_stop, from: bump_stop_frame, to: bump_stop_body, axis: y,
        clearance: 40 mm, penetrations: [10 mm], forces: [50 kN]}

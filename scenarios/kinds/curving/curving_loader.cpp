@@ -47,21 +47,12 @@ void read_curve(input::Reader& r, CurveGeometry& c) {
   }
 }
 
-void read_variant(input::Reader& root, input::Reader& vehicle, const std::filesystem::path& file,
-                  const std::vector<input::Override>& overrides, CurvingScenario& s) {
+void read_variant(input::Reader& root, CurvingScenario& s) {
   std::string variant;
   root.field("yaw_damper", variant);
-  const std::vector<std::string> known = vehicle_run::variant_names(vehicle);
-  if (std::find(known.begin(), known.end(), variant) == known.end()) {
-    root.error("yaw_damper", fmt::format("unknown variant '{}': the vehicle's yaw_damper_variants has {}", variant,
-                                         fmt::join(known, ", ")));
-    return;
-  }
-  try {
-    s.vehicle = vehicle_run::read_vehicle_variant(file, overrides, variant);
+  if (auto with = vehicle_run::vehicle_with_variant(root, "yaw_damper", s.vehicle, variant)) {
+    s.vehicle = std::move(*with);
     s.vehicle_name = s.vehicle.name + " (" + variant + ")";
-  } catch (const input::InputError& e) {
-    root.error("yaw_damper", e.what());
   }
 }
 
@@ -104,14 +95,13 @@ void check_irregularity_covers(input::Reader& root, const CurvingScenario& s) {
 
 }  // namespace
 
-CurvingScenario load_curving_scenario(input::Reader& root, const std::filesystem::path& file,
-                                      const std::vector<input::Override>& overrides) {
+CurvingScenario load_curving_scenario(input::Reader& root) {
   CurvingScenario s;
   root.optional("description", s.description);
   input::Reader vr = root.component("vehicle");
   input::read_vehicle(vr, s.vehicle);
   s.vehicle_name = s.vehicle.name;
-  if (root.has("yaw_damper")) read_variant(root, vr, file, overrides, s);
+  if (root.has("yaw_damper")) read_variant(root, s);
 
   input::Reader cr = root.child("curve");
   read_curve(cr, s.curve);

@@ -8,6 +8,7 @@
 
 #include "scenarios/input/vehicle_loader.hpp"
 #include "scenarios/vehicle_run/vehicle_input.hpp"
+#include "vehicle/yaw_damper_variants.hpp"
 
 namespace raildyn::eigen {
 
@@ -24,8 +25,7 @@ void apply(Wheelsets w, vehicle::VehicleParams& p) {
 
 }  // namespace
 
-EigenScenario load_eigen_scenario(input::Reader& root, const std::filesystem::path& file,
-                                  const std::vector<input::Override>& overrides) {
+EigenScenario load_eigen_scenario(input::Reader& root) {
   EigenScenario s;
   root.optional("description", s.description);
   vehicle::VehicleParams first;
@@ -38,7 +38,7 @@ EigenScenario load_eigen_scenario(input::Reader& root, const std::filesystem::pa
     root.optional("yaw_damper_variants", text);
     variants = vehicle_run::split_names(text);
     if (variants.empty()) root.error("yaw_damper_variants", "expected variant names, e.g. 'hydraulic maxwell_fitted'");
-    const std::vector<std::string> known = vehicle_run::variant_names(vr);
+    const std::vector<std::string> known = vehicle::yaw_damper_variant_names(first);
     std::erase_if(variants, [&](const std::string& v) {
       if (std::find(known.begin(), known.end(), v) != known.end()) return false;
       root.error("yaw_damper_variants", fmt::format("unknown variant '{}': the vehicle's yaw_damper_variants has {}", v,
@@ -56,14 +56,10 @@ EigenScenario load_eigen_scenario(input::Reader& root, const std::filesystem::pa
     apply(wheelsets, first);
     s.vehicles.push_back({first.name.empty() ? "vehicle" : first.name, first});
   } else {
-    for (const std::string& v : variants) {
-      try {
-        vehicle::VehicleParams p = vehicle_run::read_vehicle_variant(file, overrides, v);
-        apply(wheelsets, p);
-        s.vehicles.push_back({v, p});
-      } catch (const input::InputError& e) {
-        root.error("yaw_damper_variants", fmt::format("variant '{}': {}", v, e.what()));
-      }
+    for (const std::string& v : variants) {  // each known: the vehicle read once, the variant substituted
+      vehicle::VehicleParams p = vehicle::with_yaw_damper_variant(first, v);
+      apply(wheelsets, p);
+      s.vehicles.push_back({v, std::move(p)});
     }
   }
 

@@ -34,7 +34,7 @@ vehicle::VehicleParams small_signal_params(const vehicle::VehicleParams& params)
       e.params = linear;
       continue;
     }
-    auto* yd = std::get_if<vehicle::YawDamperParams>(&e.params);
+    auto* yd = std::get_if<vehicle::LineDamperParams>(&e.params);
     if (yd == nullptr) continue;
     if (auto* h = std::get_if<damper::HydraulicDamperParams>(&yd->model)) {
       if (h->flow_law.laminar_law == damper::LaminarLaw::paper_sqrt)
@@ -81,7 +81,7 @@ std::vector<EquivalentDamper> equivalent_yaw_dampers(vehicle::VehicleParams& par
   std::map<std::string, characterization::DynamicPoint> done;  // by the damper's resolved YAML
   std::vector<EquivalentDamper> out;
   for (vehicle::ElementParams& e : params.elements) {
-    auto* yd = std::get_if<vehicle::YawDamperParams>(&e.params);
+    auto* yd = std::get_if<vehicle::LineDamperParams>(&e.params);
     if (yd == nullptr) continue;
     const std::string key = input::damper_yaml(yd->model);
     auto it = done.find(key);

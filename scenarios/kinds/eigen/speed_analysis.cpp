@@ -29,7 +29,7 @@ double hunting_frequency(const ModalAnalysis& m, double speed) {
 
 bool has_nonlinear_yaw_damper(const vehicle::VehicleParams& params) {
   for (const vehicle::ElementParams& e : params.elements)
-    if (const auto* yd = std::get_if<vehicle::YawDamperParams>(&e.params)) {
+    if (const auto* yd = std::get_if<vehicle::LineDamperParams>(&e.params)) {
       const auto* m = std::get_if<damper::MaxwellDamperParams>(&yd->model);
       if (m == nullptr || m->law != damper::DashpotLawKind::linear) return true;
     }

@@ -40,8 +40,8 @@ int Kind::run(const run::RunContext& context, const Scenario& scenario) {
 }
 
 
-Kind::Scenario Kind::load(input::Reader& root, const run::LoadContext& context) {
-  return load_hunting_comparison_scenario(root, context.file, context.overrides);
+Kind::Scenario Kind::load(input::Reader& root, const run::LoadContext&) {
+  return load_hunting_comparison_scenario(root);
 }
 
 std::vector<std::string> Kind::summary_keys(const Scenario& scenario) { return hunting_comparison::summary_keys(scenario); }

@@ -7,9 +7,11 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "scenarios/input/damper_loader.hpp"
 #include "scenarios/input/vehicle_loader.hpp"
 #include "scenarios/kinds/stability/study_input.hpp"
 #include "scenarios/vehicle_run/vehicle_input.hpp"
+#include "vehicle/yaw_damper_variants.hpp"
 
 namespace raildyn::hunting_comparison {
 
@@ -39,29 +41,33 @@ std::optional<LinearSettings> read_linear(input::Reader& root) {
 
 }  // namespace
 
-HuntingComparisonScenario load_hunting_comparison_scenario(input::Reader& root, const std::filesystem::path& file,
-                                                           const std::vector<input::Override>& overrides) {
+HuntingComparisonScenario load_hunting_comparison_scenario(input::Reader& root) {
   HuntingComparisonScenario s;
   root.optional("description", s.description);
-  input::Reader vr = root.component("vehicle");
-  vehicle::VehicleParams first;
-  input::read_vehicle(vr, first);
-  s.vehicle_name = first.name;
-  const std::vector<input::Override> vehicle_overrides = stability::read_vehicle_overrides(root);
+  // The vehicle is read once, every variant's damper with it; each variant's vehicle
+  // is built from it by substitution (vehicle/yaw_damper_variants.hpp).
+  vehicle::VehicleParams vehicle = stability::read_study_vehicle(root);
+  s.vehicle_name = vehicle.name;
 
-  // `added_variants: {name: damper file}`: yaw dampers beyond the vehicle's own
-  // variants (e.g. the literature Maxwell), paths relative to this file.
-  std::vector<std::pair<std::string, std::string>> added;
+  // `added_variants: {name: damper component}`: yaw dampers beyond the vehicle's own
+  // variants (e.g. the literature Maxwell), files relative to this one.
   if (root.has("added_variants")) {
     input::Reader a = root.child("added_variants");
     for (const std::string& name : a.keys()) {
-      std::string path;
-      a.field(name, path);
-      added.emplace_back(name, std::filesystem::absolute(a.resolve_path(path)).string());
+      const std::vector<std::string> own = vehicle::yaw_damper_variant_names(vehicle);
+      if (std::find(own.begin(), own.end(), name) != own.end()) {
+        a.error(name, fmt::format("the vehicle has a yaw_damper_variants entry '{}' already: give the added "
+                                  "variant another name",
+                                  name));
+        continue;
+      }
+      input::Reader c = a.component(name);
+      vehicle::YawDamperVariant added{name, {}};
+      input::read_damper(c, added.model);
+      vehicle.yaw_damper_variants.push_back(std::move(added));
     }
   }
-  std::vector<std::string> known = vehicle_run::variant_names(vr);
-  for (const auto& [name, path] : added) known.push_back(name);
+  const std::vector<std::string> known = vehicle::yaw_damper_variant_names(vehicle);
 
   if (!root.has("variants")) root.error("variants", "missing: expected variant names, e.g. 'hydraulic maxwell_fitted'");
   std::string text;
@@ -73,16 +79,12 @@ HuntingComparisonScenario load_hunting_comparison_scenario(input::Reader& root, 
                                          v, fmt::join(known, ", ")));
       continue;
     }
-    std::vector<input::Override> with = vehicle_overrides;
-    for (const auto& [name, path] : added)
-      if (name == v) with.push_back({"vehicle.yaw_damper_variants." + name, path});
-    if (auto p = stability::read_study_vehicle(root, file, overrides, with, v, "variants"))
-      s.variants.push_back({v, std::move(*p)});
+    s.variants.push_back({v, vehicle::with_yaw_damper_variant(vehicle, v)});
   }
   if (!text.empty() && vehicle_run::split_names(text).empty()) root.error("variants", "expected variant names");
 
   s.linear = read_linear(root);
-  const vehicle::VehicleParams& reference = s.variants.empty() ? first : s.variants.front().vehicle;
+  const vehicle::VehicleParams& reference = s.variants.empty() ? vehicle : s.variants.front().vehicle;
   s.study.ramp = stability::read_ramp(root, reference);
   s.study.bifurcation = stability::read_bifurcation(root, reference);
   s.study.run = stability::read_run_settings(root);

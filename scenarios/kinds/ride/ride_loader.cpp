@@ -11,6 +11,7 @@
 #include "scenarios/kinds/time_domain/time_domain_loader.hpp"
 #include "scenarios/kinds/track/track_loader.hpp"
 #include "scenarios/vehicle_run/vehicle_input.hpp"
+#include "vehicle/yaw_damper_variants.hpp"
 
 namespace raildyn::ride {
 
@@ -19,11 +20,11 @@ namespace {
 using input::Check;
 using input::Kind;
 
-void read_variants(input::Reader& root, input::Reader& vehicle, const std::filesystem::path& file,
-                   const std::vector<input::Override>& overrides, RideScenario& s) {
+void read_variants(input::Reader& root, const vehicle::VehicleParams& vehicle, RideScenario& s) {
   std::string text;
   root.field("yaw_damper_variants", text);
-  const std::vector<std::string> names = vehicle_run::split_names(text), known = vehicle_run::variant_names(vehicle);
+  const std::vector<std::string> names = vehicle_run::split_names(text),
+                                 known = vehicle::yaw_damper_variant_names(vehicle);
   if (names.empty() && !text.empty())
     root.error("yaw_damper_variants", "expected variant names, e.g. 'hydraulic maxwell_equivalent'");
   std::set<std::string> seen;
@@ -34,11 +35,7 @@ void read_variants(input::Reader& root, input::Reader& vehicle, const std::files
       root.error("yaw_damper_variants", fmt::format("unknown variant '{}': the vehicle's yaw_damper_variants has {}",
                                                     v, fmt::join(known, ", ")));
     } else {
-      try {
-        s.vehicles.push_back({v, vehicle_run::read_vehicle_variant(file, overrides, v)});
-      } catch (const input::InputError& e) {
-        root.error("yaw_damper_variants", fmt::format("variant '{}': {}", v, e.what()));
-      }
+      s.vehicles.push_back({v, vehicle::with_yaw_damper_variant(vehicle, v)});  // the vehicle read once
     }
   }
 }
@@ -62,15 +59,14 @@ void make_floor_points(input::Reader& root, RideScenario& s) {
 
 std::string speed_label(double speed) { return fmt::format("{:.0f}kmh", speed * 3.6); }
 
-RideScenario load_ride_scenario(input::Reader& root, const std::filesystem::path& file,
-                                const std::vector<input::Override>& overrides) {
+RideScenario load_ride_scenario(input::Reader& root) {
   RideScenario s;
   root.optional("description", s.description);
   input::Reader vr = root.component("vehicle");
   vehicle::VehicleParams first;
   input::read_vehicle(vr, first);
   s.vehicle_name = first.name;
-  read_variants(root, vr, file, overrides, s);
+  read_variants(root, first, s);
 
   root.optional("speeds", s.speeds, Kind::velocity, Check::positive());
   if (s.speeds.empty()) root.error("speeds", "expected at least one speed, e.g. [300 km/h]");

@@ -11,30 +11,17 @@
 
 namespace raildyn::stability {
 
-StabilityScenario load_stability_scenario(input::Reader& root, const std::filesystem::path& file,
-                                          const std::vector<input::Override>& overrides) {
+StabilityScenario load_stability_scenario(input::Reader& root) {
   StabilityScenario s;
   root.optional("description", s.description);
-  input::Reader vr = root.component("vehicle");
-  input::read_vehicle(vr, s.vehicle);
+  s.vehicle = read_study_vehicle(root);
   s.vehicle_name = s.vehicle.name;
-  const std::vector<input::Override> vehicle_overrides = read_vehicle_overrides(root);
-  std::optional<std::string> variant;
   if (root.has("yaw_damper")) {
-    std::string v;
-    root.field("yaw_damper", v);
-    const std::vector<std::string> known = vehicle_run::variant_names(vr);
-    if (std::find(known.begin(), known.end(), v) == known.end())
-      root.error("yaw_damper", fmt::format("unknown variant '{}': the vehicle's yaw_damper_variants has {}", v,
-                                           fmt::join(known, ", ")));
-    else
-      variant = v;
-  }
-  if (variant || !vehicle_overrides.empty()) {
-    if (auto p = read_study_vehicle(root, file, overrides, vehicle_overrides, variant,
-                                    variant ? "yaw_damper" : "vehicle_overrides")) {
-      s.vehicle = std::move(*p);
-      if (variant) s.vehicle_name += " (" + *variant + ")";
+    std::string variant;
+    root.field("yaw_damper", variant);
+    if (auto with = vehicle_run::vehicle_with_variant(root, "yaw_damper", s.vehicle, variant)) {
+      s.vehicle = std::move(*with);
+      s.vehicle_name += " (" + variant + ")";
     }
   }
   s.study.ramp = read_ramp(root, s.vehicle);

@@ -78,7 +78,7 @@ BifurcationPoint measure(const Histories& h, double speed, double disturbance, c
 std::vector<std::string> yaw_damper_names(const vehicle::VehicleParams& vehicle) {
   std::vector<std::string> out;
   for (const vehicle::ElementParams& e : vehicle.elements)
-    if (std::holds_alternative<vehicle::YawDamperParams>(e.params)) out.push_back(e.name);
+    if (std::holds_alternative<vehicle::LineDamperParams>(e.params)) out.push_back(e.name);
   return out;
 }
 

@@ -19,50 +19,11 @@ using input::Kind;
 
 }  // namespace
 
-std::vector<input::Override> read_vehicle_overrides(input::Reader& root) {
-  std::vector<input::Override> out;
-  if (!root.has("vehicle_overrides")) return out;
-  input::Reader m = root.child("vehicle_overrides");
-  for (const std::string& key : m.keys()) {
-    std::string value;
-    m.field(key, value);
-    out.push_back({"vehicle." + key, value});
-  }
-  return out;
-}
-
-std::optional<vehicle::VehicleParams> read_study_vehicle(input::Reader& root, const std::filesystem::path& file,
-                                                         const std::vector<input::Override>& overrides,
-                                                         const std::vector<input::Override>& vehicle_overrides,
-                                                         const std::optional<std::string>& variant,
-                                                         std::string_view error_key) {
-  std::vector<input::Override> all = vehicle_overrides;
-  all.insert(all.end(), overrides.begin(), overrides.end());
-  if (variant) all.push_back({"vehicle.yaw_damper", *variant});
-  std::vector<input::Diagnostic> problems;
+vehicle::VehicleParams read_study_vehicle(input::Reader& root) {
+  (void)root.add_overrides("vehicle_overrides", "vehicle");  // before `vehicle:` is read
+  input::Reader vr = root.component("vehicle");
   vehicle::VehicleParams p;
-  try {
-    input::Reader again = input::Reader::open(file, all);
-    input::Reader vr = again.component("vehicle");
-    input::read_vehicle(vr, p);
-    again.finish();  // throws for the keys of the rest of the scenario, not read here: filtered below
-  } catch (const input::InputError& e) {
-    problems = e.diagnostics();
-  }
-  bool failed = false;
-  for (const input::Diagnostic& d : problems) {
-    if (!d.key_path.starts_with("vehicle.") && d.key_path != "vehicle") continue;  // the rest of the scenario
-    const auto own = std::find_if(vehicle_overrides.begin(), vehicle_overrides.end(),
-                                  [&](const input::Override& o) { return o.path == d.key_path; });
-    failed = true;
-    if (own != vehicle_overrides.end()) {
-      input::Reader m = root.child("vehicle_overrides");
-      m.error(own->path.substr(8), d.message);
-    } else if (variant || !vehicle_overrides.empty()) {  // else the first reading of `vehicle:` reports it
-      root.error(error_key, d.text());
-    }
-  }
-  if (failed) return std::nullopt;
+  input::read_vehicle(vr, p);
   return p;
 }
 

@@ -39,8 +39,7 @@ void read_floor_points(input::Reader& root, const vehicle::VehicleParams& v, std
 
 }  // namespace
 
-TimeDomainScenario load_time_domain_scenario(input::Reader& root, const std::filesystem::path& file,
-                                             const std::vector<input::Override>& overrides) {
+TimeDomainScenario load_time_domain_scenario(input::Reader& root) {
   TimeDomainScenario s;
   root.optional("description", s.description);
   input::Reader vr = root.component("vehicle");
@@ -49,17 +48,9 @@ TimeDomainScenario load_time_domain_scenario(input::Reader& root, const std::fil
   if (root.has("yaw_damper")) {
     std::string variant;
     root.field("yaw_damper", variant);
-    const std::vector<std::string> known = vehicle_run::variant_names(vr);
-    if (std::find(known.begin(), known.end(), variant) == known.end()) {
-      root.error("yaw_damper", fmt::format("unknown variant '{}': the vehicle's yaw_damper_variants has {}", variant,
-                                           fmt::join(known, ", ")));
-    } else {
-      try {
-        s.vehicle = vehicle_run::read_vehicle_variant(file, overrides, variant);
-        s.vehicle_name = s.vehicle.name + " (" + variant + ")";
-      } catch (const input::InputError& e) {
-        root.error("yaw_damper", e.what());
-      }
+    if (auto with = vehicle_run::vehicle_with_variant(root, "yaw_damper", s.vehicle, variant)) {
+      s.vehicle = std::move(*with);
+      s.vehicle_name = s.vehicle.name + " (" + variant + ")";
     }
   }
 

@@ -1,18 +1,15 @@
 #pragma once
 // The `time_domain` scenario from YAML (the field list in the .cpp is its schema).
 
-#include <filesystem>
-#include <vector>
 
 #include "scenarios/input/yaml_reader.hpp"
 #include "scenarios/kinds/time_domain/time_domain_scenario.hpp"
 
 namespace raildyn::time_domain {
 
-/// Reads every key from `root`; `file` and `overrides` re-read the vehicle for
-/// `yaw_damper:` (vehicle_input.hpp). Errors are recorded in the reader.
-TimeDomainScenario load_time_domain_scenario(input::Reader& root, const std::filesystem::path& file,
-                                             const std::vector<input::Override>& overrides);
+/// Reads every key from `root`; the vehicle is read once, `yaw_damper:` substitutes
+/// one of its variants (vehicle_input.hpp). Errors are recorded in the reader.
+TimeDomainScenario load_time_domain_scenario(input::Reader& root);
 
 /// `solver:` (relative_tolerance, absolute_tolerance_factor, max_step,
 /// max_steps_per_output), the same block in every kind that runs a vehicle.

@@ -100,7 +100,7 @@ void add_wheelsets(const vehicle::VehicleModel& m, Recorder& r) {
 void add_dampers(const vehicle::VehicleModel& m, Recorder& r) {
   for (std::size_t e = 0; e < m.elements().size(); ++e) {
     const vehicle::ElementParams& p = m.elements()[e];
-    const bool yaw = std::holds_alternative<vehicle::YawDamperParams>(p.params);
+    const bool yaw = std::holds_alternative<vehicle::LineDamperParams>(p.params);
     if (!yaw && !std::holds_alternative<vehicle::BilinearDamperParams>(p.params)) continue;
     const std::string g = "dampers/" + p.name + "/";
     r.add(g + "force", "N", [e](const Workspace& ws, auto) { return ws.elements[e].force; });

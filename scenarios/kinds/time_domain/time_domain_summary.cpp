@@ -13,7 +13,7 @@ namespace {
 std::vector<std::string> yaw_dampers(const vehicle::VehicleParams& p) {
   std::vector<std::string> out;
   for (const vehicle::ElementParams& e : p.elements)
-    if (std::holds_alternative<vehicle::YawDamperParams>(e.params)) out.push_back(e.name);
+    if (std::holds_alternative<vehicle::LineDamperParams>(e.params)) out.push_back(e.name);
   return out;
 }
 

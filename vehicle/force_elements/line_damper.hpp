@@ -8,11 +8,11 @@
 
 namespace raildyn::vehicle {
 
-class YawDamper final : public Element {
+class LineDamper final : public Element {
  public:
   /// `line_ij` = p_TMj − p_TMi [m], nonzero; throws std::invalid_argument for
   /// invalid damper parameters (the damper's own message).
-  YawDamper(const YawDamperParams& params, const Eigen::Vector3d& line_ij);
+  LineDamper(const LineDamperParams& params, const Eigen::Vector3d& line_ij);
   std::vector<damper::StateInfo> state_info() const override { return model_->state_info(); }
   void initial_state(std::span<double> z) const override { model_->initial_state(z); }
   void evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,

@@ -1,4 +1,4 @@
-#include "vehicle/force_elements/yaw_damper.hpp"
+#include "vehicle/force_elements/line_damper.hpp"
 
 #include <stdexcept>
 
@@ -14,20 +14,20 @@ std::unique_ptr<damper::ForceElement> make_model(const DamperModelParams& p) {
 }
 }  // namespace
 
-YawDamper::YawDamper(const YawDamperParams& params, const Eigen::Vector3d& line_ij)
+LineDamper::LineDamper(const LineDamperParams& params, const Eigen::Vector3d& line_ij)
     : model_(make_model(params.model)) {
   const double length = line_ij.norm();
   if (!(length > 1e-6))
-    throw std::invalid_argument("yaw damper end points coincide (length " + std::to_string(length) +
+    throw std::invalid_argument("line damper end points coincide (length " + std::to_string(length) +
                                 " m): the line of action is undefined");
   axis_ = line_ij / length;
 }
 
-damper::StrokeInput YawDamper::stroke(double t, const PointMotion& i, const PointMotion& j) const {
+damper::StrokeInput LineDamper::stroke(double t, const PointMotion& i, const PointMotion& j) const {
   return {t, axis_.dot(j.displacement - i.displacement), axis_.dot(j.velocity - i.velocity)};
 }
 
-void YawDamper::evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
+void LineDamper::evaluate(double t, const PointMotion& i, const PointMotion& j, std::span<const double> z,
                          std::span<double> z_dot, ElementLoad& l) const {
   const damper::StrokeInput in = stroke(t, i, j);
   const damper::ElementOutput out = model_->evaluate(in, z, z_dot);
@@ -42,7 +42,7 @@ void YawDamper::evaluate(double t, const PointMotion& i, const PointMotion& j, s
   l.valid = out.valid;
 }
 
-std::string YawDamper::domain_error(double t, const PointMotion& i, const PointMotion& j,
+std::string LineDamper::domain_error(double t, const PointMotion& i, const PointMotion& j,
                                     std::span<const double> z) const {
   return model_->domain_error(stroke(t, i, j), z);
 }
