@@ -16,6 +16,7 @@
 #include "track/band.hpp"
 #include "track/generate.hpp"
 #include "track/psd.hpp"
+#include "wheelrail/contact_table_store.hpp"
 
 using namespace raildyn;
 
@@ -70,6 +71,7 @@ int main(int argc, char** argv) {
   g.band = track::default_band(V);
   const auto irregularity =
       std::make_shared<const track::Irregularity>(track::generate(track::Psd::named("erri_low"), g).irregularity);
+  vehicle::ContactTableStore tables;  // one build of the 2-D tables for every variant and run, as in a scenario
   bool ok = true;
   double hydraulic_cost = 0.0, maxwell_cost = 0.0;
   for (const std::string& variant : variants) {
@@ -92,7 +94,7 @@ int main(int argc, char** argv) {
       // gate compares two different methods.
       s.solver.method = k == 0 && variant != "hydraulic" ? sim::IntegrationMethod::adams : sim::IntegrationMethod::bdf;
       time_domain::TimeDomainResult& r = results[k];
-      r = time_domain::run_time_domain(s);
+      r = time_domain::run_time_domain(s, tables);
       if (r.failure) {
         std::printf("%s rtol %g: solver failure at t = %g s, %s: %s\n", variant.c_str(), s.solver.relative_tolerance,
                     r.failure->time, r.failure->state.c_str(), r.failure->reason.c_str());

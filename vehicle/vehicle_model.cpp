@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "wheelrail/contact_table_cache.hpp"
+#include "wheelrail/contact_table_store.hpp"
 
 namespace raildyn::vehicle {
 
@@ -29,6 +29,12 @@ std::string num(double v) {
 VehicleModel::~VehicleModel() = default;
 
 VehicleModel::VehicleModel(const VehicleParams& params, TrackInput track)
+    : VehicleModel(params, std::move(track), nullptr) {}
+
+VehicleModel::VehicleModel(const VehicleParams& params, TrackInput track, ContactTableStore& tables)
+    : VehicleModel(params, std::move(track), &tables) {}
+
+VehicleModel::VehicleModel(const VehicleParams& params, TrackInput track, ContactTableStore* tables)
     : params_(params), track_(std::move(track)) {
   const ModelOptions& opt = params_.options;
   if (!(opt.gravity > 0.0)) fail("options.gravity: expected > 0 m/s^2, got " + num(opt.gravity));
@@ -53,7 +59,8 @@ VehicleModel::VehicleModel(const VehicleParams& params, TrackInput track)
   bool any_wheelset = false;
   for (const BodyParams& p : params_.bodies) any_wheelset = any_wheelset || p.kind == BodyKind::wheelset;
   if (any_wheelset) {
-    tables_ = shared_contact_tables(params_.wheel_rail, opt.roll_in_rolling_radius, opt.gauge_tables);
+    ContactTableStore own;  // a model built alone keeps its tables to itself
+    tables_ = (tables != nullptr ? *tables : own).tables(params_.wheel_rail, opt.roll_in_rolling_radius, opt.gauge_tables);
     if (track_.irregularity && opt.gauge_tables) {
       for (double v : track_.irregularity->samples(track::Channel::gauge))
         if (v < tables_->gauge_min() || v > tables_->gauge_max())

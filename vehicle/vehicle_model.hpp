@@ -65,12 +65,18 @@ struct StateBlock {
   std::size_t z_begin = 0, z_count = 0;  ///< element: z slice, absolute index into y
 };
 
+class ContactTableStore;  // wheelrail/contact_table_store.hpp
+
 class VehicleModel {
  public:
   /// Validates the parameters (names, masses, inertias, element ends, option
-  /// combinations) and builds the contact tables; throws std::invalid_argument
-  /// naming the offending entry, its value and what was expected.
+  /// combinations) and builds contact tables of its own; throws
+  /// std::invalid_argument naming the offending entry, its value and what was expected.
   explicit VehicleModel(const VehicleParams& params, TrackInput track = {});
+  /// The same, with the contact tables of `tables` (built there on first use, shared
+  /// by every model of the same wheel/rail pairing): what a run that builds many
+  /// models uses. `tables` need only outlive the constructor.
+  VehicleModel(const VehicleParams& params, TrackInput track, ContactTableStore& tables);
   ~VehicleModel();
   VehicleModel(const VehicleModel&) = delete;
   VehicleModel& operator=(const VehicleModel&) = delete;
@@ -146,6 +152,7 @@ class VehicleModel {
   const Eigen::Vector3d& marker_arm(std::size_t m) const { return markers_[m].arm; }
 
  private:
+  VehicleModel(const VehicleParams& params, TrackInput track, ContactTableStore* tables);  // null: own tables
   struct MarkerData {
     std::size_t body;  // SIZE_MAX: track
     Eigen::Vector3d arm;
@@ -164,7 +171,7 @@ class VehicleModel {
 
   VehicleParams params_;
   TrackInput track_;
-  std::shared_ptr<const ContactTables> tables_;  // shared by every model of the same pairing (contact_table_cache.hpp)
+  std::shared_ptr<const ContactTables> tables_;  // shared by the models of one pairing (contact_table_store.hpp)
   std::unique_ptr<wheelrail::CreepLaw> creep_law_;
   std::vector<std::array<int, kDofCount>> q_index_;  // per body, -1 if held
   std::vector<StateBlock> body_blocks_, element_blocks_;

@@ -5,5 +5,5 @@ raildyn_module(raildyn_wheelrail
   SOURCES
     profile.cpp s1002.cpp rail_60e1.cpp conical.cpp sampled_profile.cpp profile_file.cpp
     contact_geometry.cpp contact_table.cpp conicity.cpp hertz.cpp kalker.cpp creepage.cpp creep_laws.cpp
-    contact_tables.cpp contact_table_cache.cpp spline_slopes.cpp
+    contact_tables.cpp contact_table_store.cpp spline_slopes.cpp
   PUBLIC_LIBS Eigen3::Eigen)

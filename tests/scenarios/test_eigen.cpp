@@ -21,12 +21,17 @@
 #include "vehicle/equilibrium.hpp"
 #include "wheelrail/hertz.hpp"
 #include "wheelrail/kalker.hpp"
+#include "wheelrail/contact_table_store.hpp"
 
 using namespace raildyn;
 using namespace raildyn::eigen;
 using vehicle::testing::CarOptions;
 
 namespace {
+
+// The contact tables of every model in this file: one build per wheel/rail pairing,
+// as one scenario run shares them (wheelrail/contact_table_store.hpp).
+vehicle::ContactTableStore test_tables;
 
 vehicle::ModelOptions fixed_wheelsets() {
   vehicle::ModelOptions o;
@@ -144,7 +149,8 @@ TEST(Eigen, AtRestFrequenciesMatchTheHandFormulas) {
   c.bogies_free = false;
   c.carbody_free = {false, false, true, false, true, false};
   const SpeedAnalysis a =
-      analyse_speed(vehicle::testing::hs_emu_car(vehicle::testing::s1002_wheel_rail(), fixed_wheelsets(), c), 0.0, {});
+      analyse_speed(vehicle::testing::hs_emu_car(vehicle::testing::s1002_wheel_rail(), fixed_wheelsets(), c), 0.0, {},
+                    test_tables);
   const double m = 43862.5, iyy = 1.654e6, kx = 0.16e6, kz = 0.19e6, l = 8.75, h = 1.51 - 0.97, g = 9.81;
   const double bounce = std::sqrt(4 * kz / m) / (2 * M_PI);
   const double pitch = std::sqrt((4 * kz * l * l + 4 * kx * h * h - m * g * h) / iyy) / (2 * M_PI);
@@ -164,7 +170,7 @@ TEST(Eigen, EquivalentMaxwellBelowTheKneeIsTheLowSpeedBranch) {
   LinearizationSettings s;
   s.amplitude = 0.02e-3;
   const SpeedAnalysis a =
-      analyse_speed(vehicle::testing::hs_emu_car(vehicle::testing::s1002_wheel_rail(), {}), 60.0, s);
+      analyse_speed(vehicle::testing::hs_emu_car(vehicle::testing::s1002_wheel_rail(), {}), 60.0, s, test_tables);
   ASSERT_EQ(a.equivalents.size(), 4u);
   EXPECT_TRUE(a.converged);
   ASSERT_TRUE(a.modal.hunting.has_value());
@@ -232,7 +238,7 @@ TEST(Eigen, CriticalSpeedOfTheRestrainedWheelsetIsTheQuarticRoot) {
   s.speed_max = 400.0;
   s.scan_step = 25.0;
   s.tolerance = 1e-3;
-  const CriticalSpeedResult r = critical_speed(p, {}, s);
+  const CriticalSpeedResult r = critical_speed(p, {}, s, test_tables);
   ASSERT_TRUE(r.speed.has_value());
   ASSERT_TRUE(r.at_unstable.has_value());
   const Mode& hunting = r.at_unstable->modal.modes[r.at_unstable->modal.least_stable];
@@ -262,7 +268,7 @@ SpeedAnalysis bounce_and_pitch(const std::string& file, std::vector<input::Overr
       s->damping.setZero();
       s->rotational_damping.setZero();
     }
-  return analyse_speed(p, 0.0, {});
+  return analyse_speed(p, 0.0, {}, test_tables);
 }
 
 /// Bounce sqrt(4 kz/m)/2π and pitch sqrt((4 kz l² + 4 kx h² − m g h)/Iyy)/2π on

@@ -8,9 +8,14 @@
 #include "scenarios/kinds/eigen/critical_speed.hpp"
 #include "scenarios/kinds/stability/stability_runner.hpp"
 #include "tests/scenarios/stability_test_vehicle.hpp"
+#include "wheelrail/contact_table_store.hpp"
 
 namespace raildyn {
 namespace {
+
+// The contact tables of every model in this file: one build per wheel/rail pairing,
+// as one scenario run shares them (wheelrail/contact_table_store.hpp).
+vehicle::ContactTableStore test_tables;
 
 /// The eigen kind's linear critical speed of the linear bogie [m/s] and its hunting frequency [Hz].
 std::pair<double, double> eigen_critical_speed(const vehicle::VehicleParams& p) {
@@ -19,7 +24,7 @@ std::pair<double, double> eigen_critical_speed(const vehicle::VehicleParams& p) 
   s.speed_max = 200.0;
   s.scan_step = 10.0;
   s.tolerance = 1e-3;
-  const eigen::CriticalSpeedResult r = eigen::critical_speed(p, {}, s);
+  const eigen::CriticalSpeedResult r = eigen::critical_speed(p, {}, s, test_tables);
   if (!r.speed || !r.at_unstable) throw std::runtime_error("the linear bogie has no linear critical speed below 200 m/s");
   return {*r.speed, r.at_unstable->modal.modes.at(r.at_unstable->modal.least_stable).frequency};
 }
@@ -47,7 +52,7 @@ TEST(Stability, RampOnALinearModelGivesTheEigenvalueCriticalSpeed) {
   ramp.lateral_disturbance = 0.5e-3;
   ramp.criterion = stability::RampCriterion::growth_rate;
   s.run = run_settings();
-  const stability::StudyResult r = stability::run_study(p, s);
+  const stability::StudyResult r = stability::run_study(p, s, test_tables);
   ASSERT_FALSE(r.failure) << r.failure->reason;
   ASSERT_TRUE(r.ramp);
   const stability::RampDetection& d = r.ramp->detection;
@@ -74,7 +79,7 @@ TEST(Stability, BifurcationBranchesOfALinearModelScaleWithTheDisturbance) {
   b.settling_time = 3.0;
   b.measure_time = 1.0;  // > 1.5 periods of the 1.6 Hz hunting
   s.run = run_settings();
-  const stability::StudyResult r = stability::run_study(p, s);
+  const stability::StudyResult r = stability::run_study(p, s, test_tables);
   ASSERT_FALSE(r.failure) << r.failure->reason;
   ASSERT_TRUE(r.bifurcation);
   ASSERT_EQ(r.bifurcation->large.size(), 2u);

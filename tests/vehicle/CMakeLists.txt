@@ -8,7 +8,7 @@ raildyn_add_test(test_vehicle
     test_vehicle_loader_errors.cpp
     test_hydraulic_equilibrium.cpp
     test_damper_in_vehicle.cpp
-    test_contact_table_cache.cpp
+    test_contact_table_store.cpp
     test_marker_kinematics.cpp
   LIBS raildyn_vehicle raildyn_scenarios
   LABELS vehicle)

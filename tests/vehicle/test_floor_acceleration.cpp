@@ -10,11 +10,16 @@
 #include "scenarios/input/vehicle_loader.hpp"
 #include "scenarios/kinds/time_domain/time_domain_runner.hpp"
 #include "vehicle/marker.hpp"
+#include "wheelrail/contact_table_store.hpp"
 
 using namespace raildyn;
 using vehicle::PointMotion;
 
 namespace {
+
+// The contact tables of every model in this file: one build per wheel/rail pairing,
+// as one scenario run shares them (wheelrail/contact_table_store.hpp).
+vehicle::ContactTableStore test_tables;
 
 /// A body swinging in all six DOFs: x_k(t) = A_k sin(Ω_k t + k), large enough
 /// (0.05 rad, 2 rad/s) that the second-order terms are visible.
@@ -97,7 +102,7 @@ TEST(FloorAcceleration, TimeDomainChannelUsesIt) {
   s.lateral_disturbance = 2e-3;
   const Eigen::Vector3d position(8.75, 1.0, 1.2);
   s.floor_points.push_back({"p", "carbody", position});
-  const time_domain::TimeDomainResult r = time_domain::run_time_domain(s);
+  const time_domain::TimeDomainResult r = time_domain::run_time_domain(s, test_tables);
   ASSERT_FALSE(r.failure.has_value());
   auto last = [&](const std::string& path) {
     for (const time_domain::Channel& c : r.channels)

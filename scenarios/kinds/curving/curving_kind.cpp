@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenarios/run/run_support.hpp"
+#include "wheelrail/contact_table_store.hpp"
 #include "scenarios/kinds/curving/curving_loader.hpp"
 #include "scenarios/kinds/curving/curving_summary.hpp"
 #include "scenarios/kinds/curving/curving_writer.hpp"
@@ -54,8 +55,9 @@ std::string curving_text(const run::RunContext& context, const CurvingScenario& 
 
 int Kind::run(const run::RunContext& context, const Scenario& scenario) {
   CurvingResult result;
+  vehicle::ContactTableStore tables;  // this run's: built once, shared by its models
   try {
-    result = run_curving(scenario);
+    result = run_curving(scenario, tables);
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << context.file.string() << ": " << e.what() << "\nraildyn: invalid input, nothing was run\n";
     return run::kBadInput;

@@ -123,9 +123,9 @@ time_domain::TimeDomainScenario run_setup(const CurvingScenario& sc) {
   return td;
 }
 
-CurvingResult run_curving(const CurvingScenario& sc) {
+CurvingResult run_curving(const CurvingScenario& sc, vehicle::ContactTableStore& tables) {
   const time_domain::TimeDomainScenario td = run_setup(sc);
-  const vehicle::VehicleModel smooth(td.vehicle, {td.layout, nullptr});
+  const vehicle::VehicleModel smooth(td.vehicle, {td.layout, nullptr}, tables);
   CurvingResult r;
   const double kappa = sc.curve.curvature(), phi = sc.curve.cant_angle(), g = sc.vehicle.options.gravity;
   r.speed = sc.speed;
@@ -146,7 +146,7 @@ CurvingResult run_curving(const CurvingScenario& sc) {
 
   const vehicle::Workspace at_rest = steady_state(smooth, td.speed.start, sc.speed, smooth.initial_state(), nullptr);
 
-  r.run = time_domain::run_time_domain(td);
+  r.run = time_domain::run_time_domain(td, tables);
   const Channels ch(r.run.channels);
   const std::vector<double>& s_t = r.run.s;
   const double s_mid = 0.5 * (r.section_from + r.section_to);

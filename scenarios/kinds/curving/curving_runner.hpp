@@ -72,6 +72,6 @@ time_domain::TimeDomainScenario run_setup(const CurvingScenario& scenario);
 /// std::runtime_error when a steady state cannot be solved (before any output).
 /// A solver failure of the run is in result.run.failure; the values then cover
 /// the samples before it.
-CurvingResult run_curving(const CurvingScenario& scenario);
+CurvingResult run_curving(const CurvingScenario& scenario, vehicle::ContactTableStore& tables);
 
 }  // namespace raildyn::curving

@@ -5,10 +5,11 @@
 namespace raildyn::eigen {
 
 CriticalSpeedResult critical_speed(const vehicle::VehicleParams& params, const LinearizationSettings& linearization,
-                                   const CriticalSpeedSettings& settings, const SpeedProgress& progress) {
+                                   const CriticalSpeedSettings& settings, vehicle::ContactTableStore& tables,
+                                   const SpeedProgress& progress) {
   CriticalSpeedResult out;
   auto analyse = [&](double v) {
-    SpeedAnalysis a = analyse_speed(params, v, linearization);
+    SpeedAnalysis a = analyse_speed(params, v, linearization, tables);
     const Mode& worst = a.modal.modes.at(a.modal.least_stable);
     out.history.push_back({v, worst.eigenvalue.real(), worst.frequency});
     if (progress) progress(a);

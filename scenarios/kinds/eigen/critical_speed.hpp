@@ -33,8 +33,9 @@ struct CriticalSpeedResult {
 /// Called after each speed analysed (for progress).
 using SpeedProgress = std::function<void(const SpeedAnalysis&)>;
 
-/// The analyses themselves throw as analyse_speed does.
+/// The analyses themselves throw as analyse_speed does; contact tables from `tables`.
 CriticalSpeedResult critical_speed(const vehicle::VehicleParams& params, const LinearizationSettings& linearization,
-                                   const CriticalSpeedSettings& settings, const SpeedProgress& progress = {});
+                                   const CriticalSpeedSettings& settings, vehicle::ContactTableStore& tables,
+                                   const SpeedProgress& progress = {});
 
 }  // namespace raildyn::eigen

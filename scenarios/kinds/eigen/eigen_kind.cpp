@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenarios/run/run_support.hpp"
+#include "wheelrail/contact_table_store.hpp"
 #include "scenarios/kinds/eigen/eigen_loader.hpp"
 #include "scenarios/kinds/eigen/eigen_summary.hpp"
 #include "scenarios/kinds/eigen/eigen_report.hpp"
@@ -14,9 +15,10 @@
 namespace raildyn::eigen {
 
 int Kind::run(const run::RunContext& context, const Scenario& scenario) {
+  vehicle::ContactTableStore tables;  // this run's: built once per wheel/rail pairing, shared by every model
   for (const NamedVehicle& v : scenario.vehicles) {
     try {
-      const vehicle::VehicleModel model(small_signal_params(v.params));
+      const vehicle::VehicleModel model(small_signal_params(v.params), {}, tables);
     } catch (const std::invalid_argument& e) {
       std::cerr << "error: " << context.file.string() << ": vehicle " << v.name << ": " << e.what()
                 << "\nraildyn: invalid input, nothing was run\n";
@@ -26,7 +28,7 @@ int Kind::run(const run::RunContext& context, const Scenario& scenario) {
   std::size_t index = 0;
   const std::size_t count = scenario.vehicles.size() * (scenario.speeds.size() + (scenario.critical_speed ? 1 : 0));
   const EigenResult result = run_eigen(
-      scenario, [&](const std::string& v, const std::string& what) { run::progress_line(v, what, index++, count); });
+      scenario, tables, [&](const std::string& v, const std::string& what) { run::progress_line(v, what, index++, count); });
   run::end_progress();
 
   std::optional<run::FailureReport> failure;

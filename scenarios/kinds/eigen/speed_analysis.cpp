@@ -11,8 +11,9 @@ namespace raildyn::eigen {
 
 namespace {
 
-ModalAnalysis analyse_model(const vehicle::VehicleParams& params, double speed, double step_scale) {
-  const vehicle::VehicleModel model(params);
+ModalAnalysis analyse_model(const vehicle::VehicleParams& params, double speed, double step_scale,
+                            vehicle::ContactTableStore& tables) {
+  const vehicle::VehicleModel model(params, {}, tables);
   model.check_speed(speed);
   const vehicle::Operating op{0.0, 0.0, speed};
   const vehicle::EquilibriumResult eq = vehicle::static_equilibrium(model, op, model.initial_state());
@@ -36,11 +37,12 @@ bool has_nonlinear_yaw_damper(const vehicle::VehicleParams& params) {
   return false;
 }
 
-SpeedAnalysis analyse_speed(const vehicle::VehicleParams& params, double speed, const LinearizationSettings& settings) {
+SpeedAnalysis analyse_speed(const vehicle::VehicleParams& params, double speed, const LinearizationSettings& settings,
+                            vehicle::ContactTableStore& tables) {
   const vehicle::VehicleParams small = small_signal_params(params);
   SpeedAnalysis out;
   out.speed = speed;
-  out.modal = analyse_model(small, speed, settings.step_scale);
+  out.modal = analyse_model(small, speed, settings.step_scale, tables);
   if (settings.yaw_dampers == YawDamperLinearization::zero_amplitude || !has_nonlinear_yaw_damper(small)) return out;
   // Start from the zero-amplitude linearization's hunting mode, then fit the
   // equivalents at the frequency their own model's hunting mode has.
@@ -50,7 +52,7 @@ SpeedAnalysis analyse_speed(const vehicle::VehicleParams& params, double speed, 
     vehicle::VehicleParams equivalent = small;
     out.equivalents = equivalent_yaw_dampers(equivalent, settings.amplitude, frequency);
     out.equivalent_frequency = frequency;
-    out.modal = analyse_model(equivalent, speed, settings.step_scale);
+    out.modal = analyse_model(equivalent, speed, settings.step_scale, tables);
     const double next = hunting_frequency(out.modal, speed);
     if (std::abs(next - frequency) <= settings.frequency_tolerance * frequency) {
       out.converged = true;

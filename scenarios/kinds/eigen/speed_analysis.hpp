@@ -11,6 +11,10 @@
 #include "scenarios/kinds/eigen/small_signal.hpp"
 #include "vehicle/vehicle_params.hpp"
 
+namespace raildyn::vehicle {
+class ContactTableStore;  // wheelrail/contact_table_store.hpp
+}  // namespace raildyn::vehicle
+
 namespace raildyn::eigen {
 
 struct SpeedAnalysis {
@@ -26,10 +30,12 @@ struct SpeedAnalysis {
 /// Whether `params` has a yaw damper that is not a linear Maxwell element.
 bool has_nonlinear_yaw_damper(const vehicle::VehicleParams& params);
 
-/// `params` as given by the user (small_signal_params is applied here). Throws
+/// `params` as given by the user (small_signal_params is applied here); the models
+/// take their contact tables from `tables` (the run's store). Throws
 /// std::invalid_argument for bad parameters or a speed below 1 m/s with free
 /// wheelsets, std::runtime_error if the equilibrium or a rig test fails, or the
 /// model has no oscillatory mode when an equivalent frequency is needed.
-SpeedAnalysis analyse_speed(const vehicle::VehicleParams& params, double speed, const LinearizationSettings& settings);
+SpeedAnalysis analyse_speed(const vehicle::VehicleParams& params, double speed, const LinearizationSettings& settings,
+                            vehicle::ContactTableStore& tables);
 
 }  // namespace raildyn::eigen

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenarios/run/run_support.hpp"
+#include "wheelrail/contact_table_store.hpp"
 #include "scenarios/kinds/hunting_comparison/hunting_comparison_loader.hpp"
 #include "scenarios/kinds/stability/stability_kind.hpp"
 #include "scenarios/kinds/hunting_comparison/hunting_comparison_report.hpp"
@@ -14,13 +15,14 @@
 namespace raildyn::hunting_comparison {
 
 int Kind::run(const run::RunContext& context, const Scenario& scenario) {
+  vehicle::ContactTableStore tables;  // this run's: one build per wheel/rail pairing for every variant
   for (const Variant& v : scenario.variants)
-    if (!stability::vehicle_is_valid(context, v.vehicle, v.name)) return run::kBadInput;
+    if (!stability::vehicle_is_valid(context, v.vehicle, v.name, tables)) return run::kBadInput;
   const std::size_t runs = (scenario.linear ? 1 : 0) + (scenario.study.ramp ? 1 : 0) +
                            (scenario.study.bifurcation ? 2 * scenario.study.bifurcation->speeds.size() : 0);
   std::size_t index = 0;
   const HuntingComparisonResult result = run_hunting_comparison(
-      scenario, [&](const std::string& v, const std::string& what) {
+      scenario, tables, [&](const std::string& v, const std::string& what) {
         run::progress_line(v, what, index++, runs * scenario.variants.size());
       });
   run::end_progress();

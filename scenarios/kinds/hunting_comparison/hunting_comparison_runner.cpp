@@ -10,10 +10,11 @@ namespace raildyn::hunting_comparison {
 
 namespace {
 
-LinearResult linear_critical_speed(const vehicle::VehicleParams& vehicle, const LinearSettings& s) {
+LinearResult linear_critical_speed(const vehicle::VehicleParams& vehicle, const LinearSettings& s,
+                                   vehicle::ContactTableStore& tables) {
   LinearResult out;
   try {
-    const eigen::CriticalSpeedResult r = eigen::critical_speed(vehicle, s.linearization, s.critical_speed);
+    const eigen::CriticalSpeedResult r = eigen::critical_speed(vehicle, s.linearization, s.critical_speed, tables);
     out.critical_speed = r.speed;
     if (r.at_unstable) {
       const eigen::Mode& m = r.at_unstable->modal.modes.at(r.at_unstable->modal.least_stable);
@@ -32,6 +33,7 @@ LinearResult linear_critical_speed(const vehicle::VehicleParams& vehicle, const 
 }  // namespace
 
 HuntingComparisonResult run_hunting_comparison(const HuntingComparisonScenario& scenario,
+                                               vehicle::ContactTableStore& tables,
                                                const ComparisonProgress& progress) {
   HuntingComparisonResult out;
   for (const Variant& v : scenario.variants) {
@@ -39,9 +41,9 @@ HuntingComparisonResult run_hunting_comparison(const HuntingComparisonScenario& 
     r.name = v.name;
     if (scenario.linear) {
       if (progress) progress(v.name, "linear critical speed");
-      r.linear = linear_critical_speed(v.vehicle, *scenario.linear);
+      r.linear = linear_critical_speed(v.vehicle, *scenario.linear, tables);
     }
-    r.study = stability::run_study(v.vehicle, scenario.study, scenario.history_speed,
+    r.study = stability::run_study(v.vehicle, scenario.study, tables, scenario.history_speed,
                                    [&](const std::string& what) { if (progress) progress(v.name, what); });
     out.variants.push_back(std::move(r));
   }

@@ -33,8 +33,10 @@ struct HuntingComparisonResult {
 /// Called before each variant's step with (variant, what).
 using ComparisonProgress = std::function<void(const std::string&, const std::string&)>;
 
-/// Never throws for a failed analysis or run (see each study's `failure`, each linear `note`).
+/// Never throws for a failed analysis or run (see each study's `failure`, each linear
+/// `note`). Every variant's models take their contact tables from `tables`.
 HuntingComparisonResult run_hunting_comparison(const HuntingComparisonScenario& scenario,
+                                               vehicle::ContactTableStore& tables,
                                                const ComparisonProgress& progress = {});
 
 }  // namespace raildyn::hunting_comparison

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenarios/run/run_support.hpp"
+#include "wheelrail/contact_table_store.hpp"
 #include "scenarios/kinds/ride/ride_loader.hpp"
 #include "scenarios/kinds/ride/ride_summary.hpp"
 #include "scenarios/kinds/ride/ride_writer.hpp"
@@ -47,8 +48,9 @@ std::string ride_text(const run::RunContext& context, const RideScenario& sc, co
 
 int Kind::run(const run::RunContext& context, const Scenario& scenario) {
   RideResult result;
+  vehicle::ContactTableStore tables;  // this run's: one build for every variant and speed of the matrix
   try {
-    result = run_ride(scenario, [](std::size_t i, std::size_t n, const std::string& what) {
+    result = run_ride(scenario, tables, [](std::size_t i, std::size_t n, const std::string& what) {
       run::progress_line("ride", what, i, n);
     });
     run::end_progress();

@@ -70,13 +70,13 @@ time_domain::TimeDomainScenario case_setup(const RideScenario& sc, const RideVeh
   return td;
 }
 
-RideResult run_ride(const RideScenario& sc, const RideProgress& progress) {
+RideResult run_ride(const RideScenario& sc, vehicle::ContactTableStore& tables, const RideProgress& progress) {
   RideResult out;
   const std::size_t count = sc.vehicles.size() * sc.speeds.size();
   for (const RideVehicle& v : sc.vehicles) {
     for (double speed : sc.speeds) {
       if (progress) progress(out.cases.size(), count, v.variant + " " + speed_label(speed));
-      const time_domain::TimeDomainResult run = time_domain::run_time_domain(case_setup(sc, v, speed));
+      const time_domain::TimeDomainResult run = time_domain::run_time_domain(case_setup(sc, v, speed), tables);
       RideCase c;
       c.variant = v.variant;
       c.speed = speed;

@@ -50,6 +50,7 @@ time_domain::TimeDomainScenario case_setup(const RideScenario& scenario, const R
 
 /// Throws std::invalid_argument for parameters the model rejects and
 /// std::runtime_error when a static equilibrium fails.
-RideResult run_ride(const RideScenario& scenario, const RideProgress& progress = {});
+RideResult run_ride(const RideScenario& scenario, vehicle::ContactTableStore& tables,
+                    const RideProgress& progress = {});
 
 }  // namespace raildyn::ride

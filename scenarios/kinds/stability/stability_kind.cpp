@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenarios/run/run_support.hpp"
+#include "wheelrail/contact_table_store.hpp"
 #include "scenarios/kinds/stability/stability_loader.hpp"
 #include "scenarios/kinds/stability/stability_report.hpp"
 #include "scenarios/kinds/stability/stability_writer.hpp"
@@ -18,9 +19,10 @@ std::optional<run::FailureReport> study_failure_report(const std::optional<Study
   return run::FailureReport{f->time, f->element, prefix + f->run, f->state, f->reason};
 }
 
-bool vehicle_is_valid(const run::RunContext& context, const vehicle::VehicleParams& params, const std::string& name) {
+bool vehicle_is_valid(const run::RunContext& context, const vehicle::VehicleParams& params, const std::string& name,
+                      vehicle::ContactTableStore& tables) {
   try {
-    const vehicle::VehicleModel model(params);
+    const vehicle::VehicleModel model(params, {}, tables);
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << context.file.string() << ": vehicle " << name << ": " << e.what()
               << "\nraildyn: invalid input, nothing was run\n";
@@ -30,12 +32,13 @@ bool vehicle_is_valid(const run::RunContext& context, const vehicle::VehiclePara
 }
 
 int Kind::run(const run::RunContext& context, const Scenario& scenario) {
-  if (!vehicle_is_valid(context, scenario.vehicle, scenario.vehicle_name)) return run::kBadInput;
+  vehicle::ContactTableStore tables;  // this run's: the tables the check builds serve the study
+  if (!vehicle_is_valid(context, scenario.vehicle, scenario.vehicle_name, tables)) return run::kBadInput;
   const std::size_t count =
       (scenario.study.ramp ? 1 : 0) + (scenario.study.bifurcation ? 2 * scenario.study.bifurcation->speeds.size() : 0);
   std::size_t index = 0;
   const StudyResult result = run_study(
-      scenario.vehicle, scenario.study, std::nullopt,
+      scenario.vehicle, scenario.study, tables, std::nullopt,
       [&](const std::string& what) { run::progress_line(scenario.vehicle_name, what, index++, count); });
   run::end_progress();
   const run::RunReport report{

@@ -36,7 +36,9 @@ std::optional<run::FailureReport> study_failure_report(const std::optional<Study
                                                        const std::string& prefix);
 
 /// Builds the vehicle model once: parameters it rejects are bad input, reported
-/// before anything runs. Returns false (after printing) on error.
-bool vehicle_is_valid(const run::RunContext& context, const vehicle::VehicleParams& params, const std::string& name);
+/// before anything runs. Returns false (after printing) on error. The contact tables
+/// it builds stay in `tables` for the study.
+bool vehicle_is_valid(const run::RunContext& context, const vehicle::VehicleParams& params, const std::string& name,
+                      vehicle::ContactTableStore& tables);
 
 }  // namespace raildyn::stability

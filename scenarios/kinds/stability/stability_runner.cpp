@@ -21,7 +21,8 @@ const std::vector<double>& channel(const time_domain::TimeDomainResult& r, const
 
 /// One run on perfect tangent track with every wheelset displaced by `disturbance` at t = 0.
 time_domain::TimeDomainResult run_on_tangent(const vehicle::VehicleParams& vehicle, double speed, double acceleration,
-                                             double duration, double disturbance, const RunSettings& run) {
+                                             double duration, double disturbance, const RunSettings& run,
+                                             vehicle::ContactTableStore& tables) {
   time_domain::TimeDomainScenario sc;
   sc.vehicle = vehicle;
   sc.speed = {speed, acceleration, 0.0};
@@ -29,7 +30,7 @@ time_domain::TimeDomainResult run_on_tangent(const vehicle::VehicleParams& vehic
   sc.sample_rate = run.sample_rate;
   sc.lateral_disturbance = disturbance;
   sc.solver = run.solver;
-  return time_domain::run_time_domain(sc);
+  return time_domain::run_time_domain(sc, tables);
 }
 
 Histories histories(const time_domain::TimeDomainResult& r, const StudyResult& names) {
@@ -85,7 +86,8 @@ std::vector<std::string> yaw_damper_names(const vehicle::VehicleParams& vehicle)
 std::string speed_label(double speed) { return fmt::format("{}kmh", std::lround(speed * 3.6)); }
 
 StudyResult run_study(const vehicle::VehicleParams& vehicle, const StudySettings& settings,
-                      std::optional<double> history_speed, const StudyProgress& progress) {
+                      vehicle::ContactTableStore& tables, std::optional<double> history_speed,
+                      const StudyProgress& progress) {
   StudyResult out;
   out.wheelsets = time_domain::wheelset_names(vehicle);
   out.yaw_dampers = yaw_damper_names(vehicle);
@@ -102,7 +104,7 @@ StudyResult run_study(const vehicle::VehicleParams& vehicle, const StudySettings
   if (const auto& ramp = settings.ramp) {
     const bool ok = attempt("ramp", [&] {
       const time_domain::TimeDomainResult r = run_on_tangent(vehicle, ramp->initial_speed, -ramp->deceleration,
-                                                             ramp->duration(), ramp->lateral_disturbance, settings.run);
+                                                             ramp->duration(), ramp->lateral_disturbance, settings.run, tables);
       RampResult rr;
       rr.run = histories(r, out);
       rr.wall_time = r.wall_time;
@@ -126,7 +128,7 @@ StudyResult run_study(const vehicle::VehicleParams& vehicle, const StudySettings
         const std::string what = fmt::format("bifurcation {:.0f} km/h {}", v * 3.6, large ? "large" : "small");
         const bool ok = attempt(what, [&] {
           const time_domain::TimeDomainResult r =
-              run_on_tangent(vehicle, v, 0.0, bif->settling_time + bif->measure_time, disturbance, settings.run);
+              run_on_tangent(vehicle, v, 0.0, bif->settling_time + bif->measure_time, disturbance, settings.run, tables);
           out.failure = failure_of(r, what);
           if (out.failure) return;
           const Histories h = histories(r, out);

@@ -12,6 +12,10 @@
 #include "scenarios/kinds/stability/stability_scenario.hpp"
 #include "scenarios/kinds/time_domain/en14363_evaluation.hpp"
 
+namespace raildyn::vehicle {
+class ContactTableStore;  // wheelrail/contact_table_store.hpp
+}  // namespace raildyn::vehicle
+
 namespace raildyn::stability {
 
 /// Time histories of a run: per wheelset y, per yaw damper force and stroke.
@@ -74,8 +78,10 @@ using StudyProgress = std::function<void(const std::string&)>;
 /// Never throws: a run that fails or throws (the static equilibrium, parameters
 /// the model rejects: check them first with vehicle::VehicleModel) ends the
 /// study in `failure`.
+/// The models take their contact tables from `tables` (the run's store).
 StudyResult run_study(const vehicle::VehicleParams& vehicle, const StudySettings& settings,
-                      std::optional<double> history_speed = std::nullopt, const StudyProgress& progress = {});
+                      vehicle::ContactTableStore& tables, std::optional<double> history_speed = std::nullopt,
+                      const StudyProgress& progress = {});
 
 /// The yaw-damper elements of a vehicle, in order.
 std::vector<std::string> yaw_damper_names(const vehicle::VehicleParams& vehicle);

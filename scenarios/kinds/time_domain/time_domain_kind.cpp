@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenarios/run/run_support.hpp"
+#include "wheelrail/contact_table_store.hpp"
 #include "scenarios/kinds/time_domain/time_domain_loader.hpp"
 #include "scenarios/kinds/time_domain/en14363_report.hpp"
 #include "scenarios/kinds/time_domain/time_domain_summary.hpp"
@@ -31,8 +32,9 @@ std::pair<double, double> rms_and_peak(const std::vector<double>& x) {
 
 int Kind::run(const run::RunContext& context, const Scenario& scenario) {
   TimeDomainResult result;
+  vehicle::ContactTableStore tables;  // this run's: built once, shared by the run's two models
   try {
-    result = run_time_domain(scenario);
+    result = run_time_domain(scenario, tables);
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << context.file.string() << ": " << e.what() << "\nraildyn: invalid input, nothing was run\n";
     return run::kBadInput;

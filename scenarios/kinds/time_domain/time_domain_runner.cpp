@@ -119,8 +119,8 @@ std::string owner_of(const std::string& state) { return state.substr(0, state.fi
 
 }  // namespace
 
-TimeDomainResult run_time_domain(const TimeDomainScenario& sc) {
-  const vehicle::VehicleModel model(sc.vehicle, {sc.layout, sc.irregularity});
+TimeDomainResult run_time_domain(const TimeDomainScenario& sc, vehicle::ContactTableStore& tables) {
+  const vehicle::VehicleModel model(sc.vehicle, {sc.layout, sc.irregularity}, tables);
   const vehicle_run::VehicleSystem system(model, sc.speed);
   // The static equilibrium on the layout without the irregularities: on them the
   // rails' roll rate V θ_c' (a cross-level varying along s) gives quasi-static
@@ -129,7 +129,7 @@ TimeDomainResult run_time_domain(const TimeDomainScenario& sc) {
   // 1 mm for a 0.5 mrad, 20 m cross-level wave; beyond the Kalker table's a/b for
   // 1 mrad). The run then starts with each wheelset on its rails (y = the track's
   // alignment under it) and the suspension settling onto the track.
-  const vehicle::VehicleModel smooth(sc.vehicle, {sc.layout, nullptr});
+  const vehicle::VehicleModel smooth(sc.vehicle, {sc.layout, nullptr}, tables);
   const vehicle::EquilibriumResult eq = vehicle::static_equilibrium(smooth, system.op(0.0), smooth.initial_state());
   std::vector<double> y = eq.y, y_dot(model.size());
   if (sc.irregularity)

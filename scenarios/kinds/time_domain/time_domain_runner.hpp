@@ -10,6 +10,10 @@
 #include "scenarios/kinds/time_domain/time_domain_scenario.hpp"
 #include "scenarios/sim/cvode_integrator.hpp"
 
+namespace raildyn::vehicle {
+class ContactTableStore;  // wheelrail/contact_table_store.hpp
+}  // namespace raildyn::vehicle
+
 namespace raildyn::time_domain {
 
 /// One output time history: HDF5 path below the run group, SI unit, samples.
@@ -37,8 +41,9 @@ struct TimeDomainResult {
   std::optional<TimeDomainFailure> failure;
 };
 
-/// Throws std::invalid_argument for parameters the model rejects and
-/// std::runtime_error when the static equilibrium fails (before any output).
-TimeDomainResult run_time_domain(const TimeDomainScenario& scenario);
+/// The models take their contact tables from `tables` (the run's store). Throws
+/// std::invalid_argument for parameters the model rejects and std::runtime_error
+/// when the static equilibrium fails (before any output).
+TimeDomainResult run_time_domain(const TimeDomainScenario& scenario, vehicle::ContactTableStore& tables);
 
 }  // namespace raildyn::time_domain

@@ -1,11 +1,6 @@
-#include "wheelrail/contact_table_cache.hpp"
+#include "wheelrail/contact_table_store.hpp"
 
 #include <algorithm>
-#include <deque>
-#include <future>
-#include <map>
-#include <mutex>
-#include <string>
 
 namespace raildyn::vehicle {
 
@@ -53,39 +48,24 @@ std::string key_of(const WheelRailParams& p, bool roll_in_rolling_radius, bool g
   return key;
 }
 
-using Future = std::shared_future<std::shared_ptr<const ContactTables>>;
-
-struct Cache {
-  std::mutex mutex;
-  std::map<std::string, Future> sets;
-  std::deque<std::string> order;  // keys, oldest first
-  std::size_t builds = 0;
-};
-
-Cache& cache() {
-  static Cache c;
-  return c;
-}
-
 }  // namespace
 
-std::shared_ptr<const ContactTables> shared_contact_tables(const WheelRailParams& params, bool roll_in_rolling_radius,
-                                                           bool gauge_2d) {
+std::shared_ptr<const ContactTables> ContactTableStore::tables(const WheelRailParams& params,
+                                                              bool roll_in_rolling_radius, bool gauge_2d) {
   const std::string key = key_of(params, roll_in_rolling_radius, gauge_2d);
-  Cache& c = cache();
   std::promise<std::shared_ptr<const ContactTables>> promise;
-  std::unique_lock lock(c.mutex);
-  if (auto it = c.sets.find(key); it != c.sets.end()) {
+  std::unique_lock lock(mutex_);
+  if (auto it = sets_.find(key); it != sets_.end()) {
     const Future built = it->second;
     lock.unlock();  // a build in progress is waited for without holding the lock
     return built.get();
   }
-  c.sets.emplace(key, promise.get_future().share());
-  c.order.push_back(key);
-  ++c.builds;
-  while (c.order.size() > kKeptSets) {
-    c.sets.erase(c.order.front());
-    c.order.pop_front();
+  sets_.emplace(key, promise.get_future().share());
+  order_.push_back(key);
+  ++builds_;
+  while (order_.size() > kKeptSets) {
+    sets_.erase(order_.front());
+    order_.pop_front();
   }
   lock.unlock();
   try {
@@ -95,15 +75,15 @@ std::shared_ptr<const ContactTables> shared_contact_tables(const WheelRailParams
   } catch (...) {
     promise.set_exception(std::current_exception());  // a waiting caller gets the same error
     lock.lock();
-    c.sets.erase(key);  // the next caller tries again
-    std::erase(c.order, key);
+    sets_.erase(key);  // the next caller tries again
+    std::erase(order_, key);
     throw;
   }
 }
 
-std::size_t contact_table_builds() {
-  std::lock_guard lock(cache().mutex);
-  return cache().builds;
+std::size_t ContactTableStore::builds() const {
+  std::lock_guard lock(mutex_);
+  return builds_;
 }
 
 }  // namespace raildyn::vehicle
