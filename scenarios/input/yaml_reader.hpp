@@ -55,6 +55,10 @@ struct Override {
   std::string value;  ///< YAML text of the value
 };
 
+/// The candidate nearest to `word` by edit distance, if close enough to be a plausible
+/// typo (at most max(2, |word|/3) edits): the "did you mean" of every message.
+std::optional<std::string> nearest_name(std::string_view word, const std::vector<std::string>& candidates);
+
 /// Parses "key.path=value"; throws InputError without '=' or with an empty path.
 Override parse_override(std::string_view assignment);
 

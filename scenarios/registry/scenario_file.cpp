@@ -1,9 +1,12 @@
 #include "scenarios/registry/scenario_file.hpp"
 
+#include <algorithm>
+
 #include <array>
 #include <utility>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "scenarios/input/text_list.hpp"
 #include "scenarios/registry/summary_keys.hpp"
@@ -91,6 +94,20 @@ LoadedScenario load_scenario(const std::filesystem::path& file, const std::vecto
   LoadedScenario loaded{file, {}, {}, {}, {}, {}, {}};
   if (!root.has("kind")) root.error("kind", "missing: expected the scenario kind, e.g. 'kind: damper_rig'");
   static constexpr auto entries = Kinds::entries();
+  // An unknown kind ends the reading at once: another kind's loader would only add
+  // errors about keys the file was never meant to have. The list and the suggestion
+  // name the current kinds (a former name is read, not offered).
+  std::string written;
+  root.optional("kind", written);
+  if (root.has("kind") &&
+      std::none_of(entries.begin(), entries.end(), [&](const auto& e) { return e.name == written; })) {
+    std::vector<std::string> current;
+    for (const std::string_view name : scenario_kind_names()) current.emplace_back(name);
+    const auto near = input::nearest_name(written, current);
+    root.fail("kind", fmt::format("expected one of {}{}{}", fmt::join(current, ", "),
+                                  written.empty() ? std::string() : fmt::format(", got '{}'", written),
+                                  near ? fmt::format(" (did you mean '{}'?)", *near) : std::string()));
+  }
   std::size_t entry = 0;
   root.choice("kind", entry, Kinds::choices());
   const std::size_t chosen = entries[entry].kind;

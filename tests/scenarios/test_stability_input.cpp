@@ -85,6 +85,10 @@ TEST(StabilityInput, UnknownKindSuggestsTheNearestName) {
   const std::string e = load_error("unknown.yaml", "kind: hunting_comparisn\n" + kVehicle);
   EXPECT_NE(e.find("unknown.yaml:1:"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'hunting_comparison'?"), std::string::npos) << e;
+  // Only the kind is reported (no other kind's missing keys), and only current names are offered.
+  EXPECT_EQ(e.find("motion"), std::string::npos) << e;
+  EXPECT_EQ(e.find(", comparison,"), std::string::npos) << e;
+  EXPECT_EQ(e.find("contact, comparison"), std::string::npos) << e;
 }
 
 TEST(StabilityInput, VehicleOverrideOfNoKeyIsReportedAtItsLine) {
