@@ -38,13 +38,14 @@ find_package(nlohmann_json 3.10 REQUIRED)
 #   scenarios/sim, scenarios/criteria, scenarios/results depend on nothing of ours.
 set_property(GLOBAL PROPERTY RAILDYN_MODULES "")
 function(raildyn_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PUBLIC_LIBS;PRIVATE_LIBS;PUBLIC_HEADERS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARG_DEPENDS} ${ARG_PUBLIC_LIBS} PRIVATE raildyn_warnings ${ARG_PRIVATE_LIBS})
   file(RELATIVE_PATH dir ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   string(REPLACE ";" " " deps "${ARG_DEPENDS}")
-  set_property(GLOBAL APPEND PROPERTY RAILDYN_MODULES "${name} ${dir} : ${deps}")
+  string(REPLACE ";" " " headers "${ARG_PUBLIC_HEADERS}")
+  set_property(GLOBAL APPEND PROPERTY RAILDYN_MODULES "${name} ${dir} : ${deps} | ${headers}")
 endfunction()
 
 add_subdirectory(damper)
@@ -53,7 +54,7 @@ add_subdirectory(track)
 add_subdirectory(vehicle)
 add_subdirectory(scenarios)
 
-# The module manifest: one line per module, "target folder : declared dependencies".
+# The module manifest: one line per module, "target folder : declared dependencies | public headers".
 get_property(raildyn_modules GLOBAL PROPERTY RAILDYN_MODULES)
 list(JOIN raildyn_modules "\n" raildyn_modules_text)
 file(WRITE ${PROJECT_BINARY_DIR}/raildyn_modules.txt "${raildyn_modules_text}\n")

@@ -17,11 +17,16 @@ add_subdirectory(vehicle)
 add_subdirectory(scenarios)
 add_subdirectory(sim)
 
-# The layering: every include of a module stays within what its CMakeLists declares.
+# The layering: every include of a module stays within what its CMakeLists declares, and another
+# module's header is one of its PUBLIC_HEADERS.
 add_test(NAME layers_includes
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.py
                  ${PROJECT_BINARY_DIR}/raildyn_modules.txt ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers_includes PROPERTIES LABELS layers)
+# ... and the check itself fails where it should (a small module tree of its own).
+add_test(NAME layers_includes_check_fails
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/test_check_includes.py)
+set_tests_properties(layers_includes_check_fails PROPERTIES LABELS layers)
 
 # The documentation's links and the code's citations of it (docs/<file>.md#<anchor>) point to existing files
 # and headings.

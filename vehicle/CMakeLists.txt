@@ -8,4 +8,5 @@ raildyn_module(raildyn_vehicle
     yaw_damper_variants.cpp
     wheelset_contact.cpp vehicle_model.cpp equilibrium.cpp
   DEPENDS raildyn_damper raildyn_wheelrail raildyn_track
-  PUBLIC_LIBS Eigen3::Eigen)
+  PUBLIC_LIBS Eigen3::Eigen
+  PUBLIC_HEADERS equilibrium.hpp vehicle_model.hpp vehicle_params.hpp yaw_damper_variants.hpp)

@@ -6,4 +6,6 @@ raildyn_module(raildyn_input
           damper_loader.cpp maxwell_loader.cpp wheelrail_reader.cpp vehicle_loader.cpp
           parameter_errors.cpp
   DEPENDS raildyn_damper raildyn_wheelrail raildyn_vehicle
-  PUBLIC_LIBS yaml-cpp::yaml-cpp fmt::fmt)
+  PUBLIC_LIBS yaml-cpp::yaml-cpp fmt::fmt
+  PUBLIC_HEADERS any_quantity.hpp csv_table.hpp damper_loader.hpp maxwell_loader.hpp parameter_errors.hpp
+    text_list.hpp vehicle_loader.hpp wheelrail_reader.hpp yaml_reader.hpp)

@@ -3,4 +3,5 @@
 raildyn_module(raildyn_registry
   SOURCES scenario_file.cpp
   DEPENDS raildyn_input raildyn_run ${RAILDYN_SCENARIO_KIND_TARGETS}
-  PUBLIC_LIBS nlohmann_json::nlohmann_json)
+  PUBLIC_LIBS nlohmann_json::nlohmann_json
+  PUBLIC_HEADERS scenario_file.hpp summary_keys.hpp)

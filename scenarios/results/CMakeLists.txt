@@ -3,4 +3,5 @@
 raildyn_module(raildyn_results
   SOURCES result_file.cpp
   PUBLIC_LIBS hdf5::hdf5
-  PRIVATE_LIBS fmt::fmt)
+  PRIVATE_LIBS fmt::fmt
+  PUBLIC_HEADERS result_file.hpp)

@@ -3,5 +3,6 @@
 raildyn_module(raildyn_run
   SOURCES run_support.cpp expectations.cpp child_processes.cpp
   DEPENDS raildyn_input raildyn_results
-  PUBLIC_LIBS nlohmann_json::nlohmann_json fmt::fmt)
+  PUBLIC_LIBS nlohmann_json::nlohmann_json fmt::fmt
+  PUBLIC_HEADERS child_processes.hpp exit_codes.hpp expectations.hpp run_context.hpp run_support.hpp)
 target_compile_definitions(raildyn_run PRIVATE RAILDYN_VERSION="${PROJECT_VERSION}")

@@ -5,4 +5,5 @@ raildyn_module(raildyn_sim
           reduced_linear_solver.cpp sparsity_pattern.cpp grouped_jacobian.cpp
   PUBLIC_LIBS Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse
   PRIVATE_LIBS fmt::fmt SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunlinsolklu SUNDIALS::KLU
-               SUNDIALS::sunnonlinsolfixedpoint)
+               SUNDIALS::sunnonlinsolfixedpoint
+  PUBLIC_HEADERS cvode_integrator.hpp first_order_system.hpp)

@@ -2,4 +2,5 @@
 raildyn_module(raildyn_kind_damper_characterization
   SOURCES characterization_runner.cpp maxwell_fit.cpp characterization_loader.cpp characterization_report.cpp damper_characterization_kind.cpp
   DEPENDS raildyn_damper raildyn_input raildyn_results raildyn_kind_damper_rig raildyn_run
-  PUBLIC_LIBS fmt::fmt nlohmann_json::nlohmann_json)
+  PUBLIC_LIBS fmt::fmt nlohmann_json::nlohmann_json
+  PUBLIC_HEADERS characterization_runner.hpp damper_characterization_kind.hpp)
