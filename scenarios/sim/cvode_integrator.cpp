@@ -9,6 +9,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -355,7 +356,10 @@ void CvodeIntegrator::advance_to(double t_out, std::span<double> y_out) {
     if (CVodeGetDky(s.mem, t_fail, 0, y_fail) == CV_SUCCESS)
       std::copy_n(N_VGetArrayPointer(y_fail), s.n, y_now.begin());
     N_VDestroy(y_fail);
-    std::string reason = CVodeGetReturnFlagName(flag);
+    // CVodeGetReturnFlagName returns a string it allocated with malloc: the caller frees it.
+    char* flag_name = CVodeGetReturnFlagName(flag);
+    std::string reason = flag_name != nullptr ? flag_name : "CVODE flag " + std::to_string(flag);
+    std::free(flag_name);
     if (!s.callback_exception.empty()) reason += ": " + s.callback_exception;
     const std::string domain = s.system.domain_error(t_fail, y_now);
     if (!domain.empty()) {

@@ -31,12 +31,13 @@ bool invert_small(Eigen::MatrixXd& a, Eigen::MatrixXd& inverse) {
 
 RAILDYN_VECTOR_CLONES void multiply_small(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::MatrixXd& c) {
   const Eigen::Index rows = a.rows();
+  if (rows == 0) return;  // nothing to compute (and &c(0, j) of an empty matrix would bind a null reference)
   for (Eigen::Index j = 0; j < b.cols(); ++j) {
-    double* column = &c(0, j);
+    double* column = c.data() + j * rows;  // column-major: column j starts j·rows in
     for (Eigen::Index i = 0; i < rows; ++i) column[i] = 0.0;
     for (Eigen::Index l = 0; l < a.cols(); ++l) {
       const double factor = b(l, j);
-      const double* a_column = &a(0, l);
+      const double* a_column = a.data() + l * rows;
       for (Eigen::Index i = 0; i < rows; ++i) column[i] += a_column[i] * factor;
     }
   }
