@@ -38,6 +38,11 @@ raildyn_add_test(test_eigen
   SOURCES test_eigen.cpp
   LIBS raildyn_scenarios raildyn_vehicle)
 
+# The first harmonic in periodic steady state and the equivalent linearization as built (a few s).
+raildyn_add_test(test_steady_first_harmonic
+  SOURCES test_steady_first_harmonic.cpp
+  LIBS raildyn_scenarios raildyn_vehicle)
+
 # The evaluation criteria: weighting filters, EN 14363 running stability, Sperling, EN 12299.
 raildyn_add_test(test_criteria
   SOURCES test_criteria.cpp

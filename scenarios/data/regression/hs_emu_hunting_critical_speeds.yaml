@@ -19,7 +19,7 @@ expect:
   - {key: case_00.hydraulic.nonlinear_critical_speed, value: 388.465 km/h, tolerance: 0.3 km/h}
   - {key: case_00.maxwell_equivalent.nonlinear_critical_speed, value: 450.533 km/h, tolerance: 0.3 km/h}
   - {key: case_00.maxwell_fitted.nonlinear_critical_speed, value: 384.686 km/h, tolerance: 0.3 km/h}
-  - {key: case_00.hydraulic.linear_critical_speed, value: 485.94 km/h, tolerance: 5 km/h}
+  - {key: case_00.hydraulic.linear_critical_speed, value: 667.19 km/h, tolerance: 5 km/h}
   - {key: case_00.maxwell_equivalent.linear_critical_speed, value: 789.06 km/h, tolerance: 5 km/h}
   - {key: case_00.maxwell_fitted.linear_critical_speed, value: 664.06 km/h, tolerance: 5 km/h}
   - {key: case_00.hydraulic.hunting_frequency, value: 9.9897 Hz, tolerance: 0.02 Hz}

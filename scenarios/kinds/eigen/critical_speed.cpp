@@ -10,7 +10,7 @@ CriticalSpeedResult critical_speed(const vehicle::VehicleParams& params, const L
   CriticalSpeedResult out;
   auto analyse = [&](double v) {
     SpeedAnalysis a = analyse_speed(params, v, linearization, tables);
-    const Mode& worst = a.modal.modes.at(a.modal.least_stable);
+    const Mode worst = a.least_stable_mode();
     out.history.push_back({v, worst.eigenvalue.real(), worst.frequency});
     if (progress) progress(a);
     return a;
@@ -18,7 +18,7 @@ CriticalSpeedResult critical_speed(const vehicle::VehicleParams& params, const L
   std::optional<double> stable;
   for (double v = settings.speed_min;; v = std::min(v + settings.scan_step, settings.speed_max)) {
     SpeedAnalysis a = analyse(v);
-    if (!a.modal.stable()) {
+    if (!a.stable()) {
       out.unstable_bound = v;
       out.at_unstable = std::move(a);
       break;
@@ -32,7 +32,7 @@ CriticalSpeedResult critical_speed(const vehicle::VehicleParams& params, const L
   while (hi - lo > settings.tolerance) {
     const double mid = 0.5 * (lo + hi);
     SpeedAnalysis a = analyse(mid);
-    if (a.modal.stable()) {
+    if (a.stable()) {
       lo = mid;
     } else {
       hi = mid;

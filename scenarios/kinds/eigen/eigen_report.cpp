@@ -17,9 +17,28 @@ std::string describe_critical(const CriticalSpeedResult& r, const CriticalSpeedS
       return fmt::format("unstable already at {:.1f} km/h (the scan's lowest speed)\n", s.speed_min * 3.6);
     return fmt::format("none up to {:.1f} km/h (every scanned speed stable)\n", s.speed_max * 3.6);
   }
-  const Mode& h = r.at_unstable->modal.modes.at(r.at_unstable->modal.least_stable);
+  const Mode h = r.at_unstable->least_stable_mode();
   return fmt::format("{:.2f} km/h ({:.4f} m/s, bracket {:.4f}..{:.4f} m/s), hunting {:.3f} Hz, mode {} ({:.0f} %)\n",
                      *r.speed * 3.6, *r.speed, r.stable_bound, r.unstable_bound, h.frequency, h.name, 100 * h.share);
+}
+
+/// One line per group of equal equivalent dampers (the four yaw dampers of a car are one).
+std::string format_equivalents(const std::vector<EquivalentDamper>& equivalents, const std::string& indent) {
+  std::string out;
+  for (std::size_t i = 0; i < equivalents.size();) {
+    const EquivalentDamper& e = equivalents[i];
+    std::size_t n = 1;
+    while (i + n < equivalents.size() && equivalents[i + n].dynamic_stiffness == e.dynamic_stiffness &&
+           equivalents[i + n].dynamic_damping == e.dynamic_damping && equivalents[i + n].frequency == e.frequency)
+      ++n;
+    out += fmt::format("{}{}{}: {:.3g} mm {:.3f} Hz, k' {:.4g} MN/m, c' {:.4g} kN*s/m ({} periods) -> k_s {:.4g} "
+                       "MN/m, c {:.4g} kN*s/m\n",
+                       indent, e.element, n > 1 ? fmt::format(" and {} more", n - 1) : std::string(),
+                       e.amplitude * 1e3, e.frequency, e.dynamic_stiffness * 1e-6, e.dynamic_damping * 1e-3, e.cycles,
+                       e.series_stiffness * 1e-6, e.damping * 1e-3);
+    i += n;
+  }
+  return out;
 }
 
 nlohmann::json mode_json(const Mode& m) {
@@ -48,16 +67,18 @@ std::string format_eigen_report(const EigenScenario& scenario, const EigenResult
                            : "");
     for (const SpeedAnalysis& a : v.speeds) {
       const ModalAnalysis& m = a.modal;
-      out += fmt::format("  V = {:.1f} km/h: {}, max Re {:.4g} 1/s ({})\n", a.speed * 3.6,
-                         m.stable() ? "stable" : "UNSTABLE", m.modes.at(m.least_stable).eigenvalue.real(),
-                         m.modes.at(m.least_stable).name);
+      const Mode worst = a.least_stable_mode();
+      out += fmt::format("  V = {:.1f} km/h: {}, max Re {:.4g} 1/s ({}, {:.3f} Hz)\n", a.speed * 3.6,
+                         a.stable() ? "stable" : "UNSTABLE", worst.eigenvalue.real(), worst.name, worst.frequency);
       if (!m.structural_zeros.empty())
         out += fmt::format("    {} structural zero(s) reduced out (conserved fluid masses, residual {:.1e})\n",
                            m.structural_zeros.size(), m.conservation_residual);
-      if (!a.equivalents.empty())
-        out += fmt::format("    equivalent yaw dampers at {:.3f} Hz ({} iteration(s){}): k_s {:.4g} MN/m, c {:.4g} kN*s/m\n",
-                           a.equivalent_frequency, a.iterations, a.converged ? "" : ", NOT converged",
-                           a.equivalents.front().series_stiffness * 1e-6, a.equivalents.front().damping * 1e-3);
+      if (!a.equivalents.empty()) {
+        out += fmt::format("    equivalent yaw dampers at {:.3f} Hz ({} iteration(s){}), as built, first harmonic in "
+                           "periodic steady state:\n",
+                           a.equivalent_frequency, a.iterations, a.converged ? "" : ", NOT converged");
+        out += format_equivalents(a.equivalents, "      ");
+      }
       out += "    f [Hz]   zeta [%]   mode (share)\n";
       std::size_t real_modes = 0;
       for (const Mode& mode : m.modes) {
@@ -71,6 +92,27 @@ std::string format_eigen_report(const EigenScenario& scenario, const EigenResult
       }
       out += fmt::format("    ({} real modes and the modes above {:g} Hz are in the file)\n", real_modes,
                          kTableFrequencyLimit);
+      if (!a.own_frequency.empty()) {
+        out += fmt::format("    weakly damped modes (zeta < {:.0f} %) far from {:.3f} Hz, with the equivalents "
+                           "refitted at their own frequency:\n",
+                           100 * kRefitDampingRatio, a.equivalent_frequency);
+        for (const OwnFrequencyMode& o : a.own_frequency) {
+          const Mode& before = m.modes.at(o.index);
+          if (o.same_as) {
+            out += fmt::format("    {:7.3f}  {:8.2f}   {}: the mode at {:.3f} Hz ({:.2f} %) at the hunting fit ends on "
+                               "the same mode\n",
+                               o.mode.frequency, 100 * o.mode.damping_ratio, o.mode.name, before.frequency,
+                               100 * before.damping_ratio);
+            continue;
+          }
+          out += fmt::format("    {:7.3f}  {:8.2f}   {} ({:.0f} %), fitted at {:.3f} Hz ({} iteration(s){}); "
+                             "at the hunting fit {:.3f} Hz, {:.2f} %\n",
+                             o.mode.frequency, 100 * o.mode.damping_ratio, o.mode.name, 100 * o.mode.share,
+                             o.fit_frequency, o.iterations, o.converged ? "" : ", NOT converged", before.frequency,
+                             100 * before.damping_ratio);
+          out += format_equivalents(o.equivalents, "      ");
+        }
+      }
     }
     if (v.critical) out += "  linear critical speed: " + describe_critical(*v.critical, *scenario.critical_speed);
   }
@@ -84,17 +126,39 @@ nlohmann::json eigen_json(const EigenScenario& scenario, const EigenResult& resu
   for (const VehicleResult& v : result.vehicles) {
     nlohmann::json jv{{"name", v.name}, {"speeds", nlohmann::json::array()}};
     for (const SpeedAnalysis& a : v.speeds) {
-      nlohmann::json js{{"speed", a.speed}, {"stable", a.modal.stable()},
+      nlohmann::json js{{"speed", a.speed}, {"stable", a.stable()},
                         {"structural_zeros", a.modal.structural_zeros}, {"modes", nlohmann::json::array()}};
-      if (!a.equivalents.empty()) js["equivalent_frequency"] = a.equivalent_frequency;
+      if (!a.equivalents.empty()) {
+        js["equivalent_frequency"] = a.equivalent_frequency;
+        js["equivalents"] = nlohmann::json::array();
+        for (const EquivalentDamper& e : a.equivalents)
+          js["equivalents"].push_back({{"element", e.element},
+                                       {"amplitude", e.amplitude},
+                                       {"frequency", e.frequency},
+                                       {"dynamic_stiffness", e.dynamic_stiffness},
+                                       {"dynamic_damping", e.dynamic_damping},
+                                       {"periods", e.cycles},
+                                       {"series_stiffness", e.series_stiffness},
+                                       {"damping", e.damping}});
+      }
       for (const Mode& m : a.modal.modes) js["modes"].push_back(mode_json(m));
+      if (!a.own_frequency.empty()) {
+        js["own_frequency"] = nlohmann::json::array();
+        for (const OwnFrequencyMode& o : a.own_frequency) {
+          nlohmann::json jo = mode_json(o.mode);
+          jo["index"] = o.index;
+          jo["fit_frequency"] = o.fit_frequency;
+          jo["converged"] = o.converged;
+          js["own_frequency"].push_back(jo);
+        }
+      }
       jv["speeds"].push_back(js);
     }
     if (v.critical) {
       nlohmann::json jc{{"found", v.critical->speed.has_value()}};
       if (v.critical->speed) jc["speed"] = *v.critical->speed;
       if (v.critical->at_unstable)
-        jc["hunting_mode"] = mode_json(v.critical->at_unstable->modal.modes.at(v.critical->at_unstable->modal.least_stable));
+        jc["hunting_mode"] = mode_json(v.critical->at_unstable->least_stable_mode());
       jv["critical_speed"] = jc;
     }
     j["vehicles"].push_back(jv);

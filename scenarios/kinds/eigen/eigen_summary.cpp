@@ -20,8 +20,7 @@ nlohmann::json summary_json(const EigenScenario& scenario, const EigenResult& re
   for (const VehicleResult& v : result.vehicles) {
     if (!v.critical || !v.critical->speed) continue;
     s[v.name + ".linear_critical_speed"] = *v.critical->speed;
-    const ModalAnalysis& m = v.critical->at_unstable->modal;
-    s[v.name + ".hunting_frequency"] = m.modes.at(m.least_stable).frequency;
+    s[v.name + ".hunting_frequency"] = v.critical->at_unstable->least_stable_mode().frequency;
   }
   return s;
 }

@@ -44,19 +44,44 @@ void write_speed(io::ResultFile& f, const std::string& g, const SpeedAnalysis& a
   f.set_attribute(g, "converged", a.converged ? "true" : "false");
   write_modes(f, g, a.modal);
   std::vector<std::string> element;
-  std::vector<double> kd, cd, ks, c;
+  std::vector<double> amplitude, frequency, kd, cd, periods, ks, c;
   for (const EquivalentDamper& e : a.equivalents) {
     element.push_back(e.element);
+    amplitude.push_back(e.amplitude);
+    frequency.push_back(e.frequency);
     kd.push_back(e.dynamic_stiffness);
     cd.push_back(e.dynamic_damping);
+    periods.push_back(e.cycles);
     ks.push_back(e.series_stiffness);
     c.push_back(e.damping);
   }
   f.write_strings(g + "/equivalents/element", element);
+  f.write_dataset(g + "/equivalents/amplitude", amplitude, "m");
+  f.write_dataset(g + "/equivalents/frequency", frequency, "Hz");
+  f.write_dataset(g + "/equivalents/periods", periods, "1");
   f.write_dataset(g + "/equivalents/dynamic_stiffness", kd, "N/m");
   f.write_dataset(g + "/equivalents/dynamic_damping", cd, "N*s/m");
   f.write_dataset(g + "/equivalents/series_stiffness", ks, "N/m");
   f.write_dataset(g + "/equivalents/damping", c, "N*s/m");
+  std::vector<std::string> own_name;
+  std::vector<double> own_index, own_frequency, own_damping_ratio, own_real, own_imag, own_fit;
+  for (const OwnFrequencyMode& o : a.own_frequency) {
+    own_index.push_back(static_cast<double>(o.index));
+    own_name.push_back(o.mode.name);
+    own_frequency.push_back(o.mode.frequency);
+    own_damping_ratio.push_back(o.mode.damping_ratio);
+    own_real.push_back(o.mode.eigenvalue.real());
+    own_imag.push_back(o.mode.eigenvalue.imag());
+    own_fit.push_back(o.fit_frequency);
+  }
+  f.write_strings(g + "/own_frequency/mode", own_name);
+  f.write_dataset(g + "/own_frequency/index", own_index, "1");
+  f.write_dataset(g + "/own_frequency/frequency", own_frequency, "Hz");
+  f.write_dataset(g + "/own_frequency/damping_ratio", own_damping_ratio, "1");
+  f.write_dataset(g + "/own_frequency/real_part", own_real, "1/s");
+  f.write_dataset(g + "/own_frequency/imag_part", own_imag, "1/s");
+  f.write_dataset(g + "/own_frequency/fit_frequency", own_fit, "Hz");
+  f.set_attribute(g, "stable", a.stable() ? "true" : "false");
 }
 
 void write_critical(io::ResultFile& f, const std::string& g, const CriticalSpeedResult& r) {
@@ -74,7 +99,7 @@ void write_critical(io::ResultFile& f, const std::string& g, const CriticalSpeed
   f.write_dataset(g + "/history/max_real", re, "1/s");
   f.write_dataset(g + "/history/frequency", fr, "Hz");
   if (!r.at_unstable) return;
-  const Mode& h = r.at_unstable->modal.modes.at(r.at_unstable->modal.least_stable);
+  const Mode h = r.at_unstable->least_stable_mode();
   f.set_attribute(g, "hunting_frequency", h.frequency, "Hz");
   f.set_attribute(g, "hunting_mode", h.name);
   f.set_attribute(g, "hunting_damping_ratio", h.damping_ratio, "1");

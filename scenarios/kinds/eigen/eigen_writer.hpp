@@ -7,7 +7,11 @@
 //       real_part, imag_part [1/s], frequency [Hz], damping_ratio [-], share [-],
 //       mode (names), shape_real, shape_imag [-] (mode-major, one row of
 //       coordinates per mode), structural_zeros (names),
-//       equivalents/{element, dynamic_stiffness, dynamic_damping, series_stiffness, damping}
+//       equivalents/{element, amplitude [m], frequency [Hz], dynamic_stiffness, dynamic_damping
+//       (k′, c′ of the damper as built), periods (to periodic steady state), series_stiffness,
+//       damping (the equivalent Maxwell element)}, own_frequency/{mode, index (into the modes),
+//       frequency, damping_ratio, real_part, imag_part, fit_frequency} (weakly damped modes
+//       with the equivalents refitted at their own frequency), attribute stable
 //   /vehicles/<vehicle>/critical_speed/, attributes speed, stable_bound,
 //       unstable_bound [m/s], found ("true"/"false"), hunting_frequency [Hz],
 //       hunting_mode, hunting_damping_ratio; history/{speed, max_real, frequency};

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "scenarios/input/damper_loader.hpp"
-#include "scenarios/kinds/damper_characterization/characterization_runner.hpp"
+#include "scenarios/kinds/damper_characterization/steady_first_harmonic.hpp"
 #include "scenarios/kinds/damper_rig/rig_runner.hpp"
 
 namespace raildyn::eigen {
@@ -66,37 +66,46 @@ damper::MaxwellDamperParams maxwell_of_first_harmonic(double dynamic_stiffness, 
   return m;
 }
 
-std::vector<EquivalentDamper> equivalent_yaw_dampers(vehicle::VehicleParams& params, double amplitude,
+bool is_nonlinear_damper(const vehicle::DamperModelParams& model) {
+  const auto* m = std::get_if<damper::MaxwellDamperParams>(&model);
+  return m == nullptr || m->law != damper::DashpotLawKind::linear;
+}
+
+std::vector<EquivalentDamper> equivalent_yaw_dampers(vehicle::VehicleParams& linearized,
+                                                     const vehicle::VehicleParams& as_built, double amplitude,
                                                      double frequency) {
-  characterization::TestPlan plan;
-  plan.characteristic_amplitudes.clear();
-  plan.peak_velocities.clear();
-  plan.dynamic_amplitudes = {amplitude};
-  plan.frequencies = {frequency};
+  if (linearized.elements.size() != as_built.elements.size())
+    throw std::invalid_argument("equivalent_yaw_dampers: the linearized vehicle has other elements than the one as built");
   // Tight: where ωc ≫ k_s (bogie-yaw frequencies) c follows from the small
   // imaginary part of 1/K*, which amplifies the rig's integration error by ωc/k_s
   // (rtol 1e-6 gave c 0.5 % low at 40 Hz).
   rig::RigSolverSettings solver;
   solver.relative_tolerance = 1e-9;
-  std::map<std::string, characterization::DynamicPoint> done;  // by the damper's resolved YAML
+  std::map<std::string, characterization::SteadyFirstHarmonic> done;  // by the damper's resolved YAML
   std::vector<EquivalentDamper> out;
-  for (vehicle::ElementParams& e : params.elements) {
+  for (std::size_t i = 0; i < linearized.elements.size(); ++i) {
+    vehicle::ElementParams& e = linearized.elements[i];
     auto* yd = std::get_if<vehicle::LineDamperParams>(&e.params);
     if (yd == nullptr) continue;
-    const std::string key = input::damper_yaml(yd->model);
+    const vehicle::ElementParams& built = as_built.elements[i];
+    const auto* built_damper = std::get_if<vehicle::LineDamperParams>(&built.params);
+    if (built.name != e.name || built_damper == nullptr)
+      throw std::invalid_argument("equivalent_yaw_dampers: element " + e.name + " differs in the vehicle as built");
+    if (!is_nonlinear_damper(built_damper->model)) continue;
+    const std::string key = input::damper_yaml(built_damper->model);
     auto it = done.find(key);
     if (it == done.end()) {
-      const auto element = rig::make_damper({e.name, yd->model});
-      const characterization::CharacterizationResult r = characterization::characterize(*element, e.name, plan, solver);
-      if (r.failure || r.dynamic.size() != 1)
-        throw std::runtime_error(fmt::format("equivalent linearization of '{}': the rig test at {:g} mm, {:g} Hz failed{}",
-                                             e.name, amplitude * 1e3, frequency,
-                                             r.failure ? ": " + r.failure->reason : ""));
-      it = done.emplace(key, r.dynamic.front()).first;
+      const auto element = rig::make_damper({e.name, built_damper->model});
+      try {
+        it = done.emplace(key, characterization::steady_first_harmonic(*element, amplitude, frequency, solver)).first;
+      } catch (const std::runtime_error& x) {
+        throw std::runtime_error(fmt::format("equivalent linearization of '{}': {}", e.name, x.what()));
+      }
     }
-    const characterization::DynamicPoint& p = it->second;
+    const characterization::DynamicPoint& p = it->second.point;
     const damper::MaxwellDamperParams m = maxwell_of_first_harmonic(p.dynamic_stiffness, p.dynamic_damping, frequency);
-    out.push_back({e.name, p.dynamic_stiffness, p.dynamic_damping, m.series_stiffness, m.damping});
+    out.push_back({e.name, amplitude, frequency, p.dynamic_stiffness, p.dynamic_damping, it->second.cycles,
+                   m.series_stiffness, m.damping});
     yd->model = m;
   }
   return out;

@@ -1,10 +1,11 @@
 #pragma once
-// The small-signal laws the `eigen` kind linearizes on (docs/theory/vehicle.md#linearization,
-// rules 3 and 4): bilinear dashpots on their low-speed slope c1,
-// hydraulic dampers with friction off and `laminar_law: linear`, and each
-// nonlinear yaw damper either replaced by the linear Maxwell element fitted to
-// its first harmonic at a stated stroke amplitude and frequency (`equivalent`)
-// or kept as it is, linearized at zero amplitude (`zero_amplitude`).
+// The laws the `eigen` kind linearizes on (docs/theory/vehicle.md#linearization):
+// bilinear dashpots on their low-speed slope c1, and each nonlinear yaw damper
+// either replaced by the linear Maxwell element fitted to the first harmonic of
+// the damper as built (valves, friction, joints) at a stated stroke amplitude and
+// frequency, in periodic steady state (`equivalent`), or kept and linearized at
+// zero amplitude on its small-signal laws (`zero_amplitude`: hydraulic dampers
+// with friction off, the check valve closed and `laminar_law: linear`).
 
 #include <string>
 #include <vector>
@@ -31,17 +32,29 @@ damper::MaxwellDamperParams maxwell_of_first_harmonic(double dynamic_stiffness, 
 /// One yaw damper as replaced by `equivalent_yaw_dampers`.
 struct EquivalentDamper {
   std::string element;        ///< element name
-  double dynamic_stiffness;   ///< k′ of the nonlinear damper [N/m]
+  double amplitude;           ///< stroke amplitude of the fit [m]
+  double frequency;           ///< frequency of the fit [Hz]
+  double dynamic_stiffness;   ///< k′ of the damper as built [N/m]
   double dynamic_damping;     ///< c′ [N·s/m]
+  int cycles;                 ///< periods the rig ran to periodic steady state
   double series_stiffness;    ///< k_s of the equivalent Maxwell element [N/m]
   double damping;             ///< c of the equivalent Maxwell element [N·s/m]
 };
 
-/// Replaces every yaw damper of `params` by the linear Maxwell element of its
-/// first harmonic in a sine test of `amplitude` [m] at `frequency` [Hz] on the
-/// simulated rig (characterization::characterize). Dampers with the same
-/// parameters are characterized once. Throws std::runtime_error if a rig test fails.
-std::vector<EquivalentDamper> equivalent_yaw_dampers(vehicle::VehicleParams& params, double amplitude,
+/// Replaces every nonlinear line damper of `linearized` by the linear Maxwell
+/// element of the first harmonic of the same element's damper in `as_built` (the
+/// vehicle as given, before small_signal_params: valves, friction, joints as the
+/// damper has them), in a sine test of `amplitude` [m] at `frequency` [Hz] on the
+/// simulated rig in periodic steady state (characterization::steady_first_harmonic).
+/// Linear Maxwell elements are kept. Dampers with the same parameters are
+/// characterized once. Throws std::runtime_error if a rig test fails or finds no
+/// steady state, std::invalid_argument if the two vehicles' elements differ.
+std::vector<EquivalentDamper> equivalent_yaw_dampers(vehicle::VehicleParams& linearized,
+                                                     const vehicle::VehicleParams& as_built, double amplitude,
                                                      double frequency);
+
+/// Whether a line damper's model is nonlinear (hydraulic, or a Maxwell element
+/// with a bilinear or tabulated dashpot): the ones `equivalent` replaces.
+bool is_nonlinear_damper(const vehicle::DamperModelParams& model);
 
 }  // namespace raildyn::eigen

@@ -1,6 +1,8 @@
 #include "scenarios/kinds/eigen/speed_analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -20,6 +22,55 @@ ModalAnalysis analyse_model(const vehicle::VehicleParams& params, double speed, 
   return modal_analysis(model, op, eq.y, step_scale);
 }
 
+/// |aᴴb|² / (|a|² |b|²): 1 for the same shape, 0 for orthogonal ones (the modal assurance criterion).
+double shape_correlation(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
+  const double na = a.squaredNorm(), nb = b.squaredNorm();
+  if (na == 0.0 || nb == 0.0 || a.size() != b.size()) return 0.0;
+  return std::norm(a.dot(b)) / (na * nb);
+}
+
+/// The oscillatory mode of `m` whose shape is closest to `shape`.
+std::optional<std::size_t> follow(const ModalAnalysis& m, const Eigen::VectorXcd& shape) {
+  std::optional<std::size_t> best;
+  double best_correlation = -1.0;
+  for (std::size_t i = 0; i < m.modes.size(); ++i) {
+    if (m.modes[i].frequency <= 0.0) continue;
+    const double c = shape_correlation(m.modes[i].shape, shape);
+    if (c > best_correlation) {
+      best_correlation = c;
+      best = i;
+    }
+  }
+  return best;
+}
+
+/// Mode `index` of `out.modal` with the equivalents iterated to its own frequency.
+OwnFrequencyMode refit_at_own_frequency(const vehicle::VehicleParams& params, const vehicle::VehicleParams& small,
+                                        const SpeedAnalysis& out, std::size_t index,
+                                        const LinearizationSettings& settings, vehicle::ContactTableStore& tables) {
+  OwnFrequencyMode r;
+  r.index = index;
+  r.mode = out.modal.modes[index];
+  r.converged = false;
+  double frequency = r.mode.frequency;
+  for (r.iterations = 1; r.iterations <= settings.max_iterations; ++r.iterations) {
+    vehicle::VehicleParams equivalent = small;
+    r.equivalents = equivalent_yaw_dampers(equivalent, params, settings.amplitude, frequency);
+    r.fit_frequency = frequency;
+    const ModalAnalysis m = analyse_model(equivalent, out.speed, settings.step_scale, tables);
+    const std::optional<std::size_t> same = follow(m, r.mode.shape);
+    if (!same) break;  // no oscillatory mode left: keep the last one found
+    r.mode = m.modes[*same];
+    if (std::abs(r.mode.frequency - frequency) <= settings.frequency_tolerance * frequency) {
+      r.converged = true;
+      break;
+    }
+    frequency = r.mode.frequency;
+  }
+  if (!r.converged) r.iterations = std::min(r.iterations, settings.max_iterations);
+  return r;
+}
+
 double hunting_frequency(const ModalAnalysis& m, double speed) {
   if (!m.hunting)
     throw std::runtime_error(fmt::format("equivalent yaw dampers at {:g} m/s: no oscillatory mode gives a frequency", speed));
@@ -30,10 +81,8 @@ double hunting_frequency(const ModalAnalysis& m, double speed) {
 
 bool has_nonlinear_yaw_damper(const vehicle::VehicleParams& params) {
   for (const vehicle::ElementParams& e : params.elements)
-    if (const auto* yd = std::get_if<vehicle::LineDamperParams>(&e.params)) {
-      const auto* m = std::get_if<damper::MaxwellDamperParams>(&yd->model);
-      if (m == nullptr || m->law != damper::DashpotLawKind::linear) return true;
-    }
+    if (const auto* yd = std::get_if<vehicle::LineDamperParams>(&e.params); yd && is_nonlinear_damper(yd->model))
+      return true;
   return false;
 }
 
@@ -43,14 +92,15 @@ SpeedAnalysis analyse_speed(const vehicle::VehicleParams& params, double speed, 
   SpeedAnalysis out;
   out.speed = speed;
   out.modal = analyse_model(small, speed, settings.step_scale, tables);
-  if (settings.yaw_dampers == YawDamperLinearization::zero_amplitude || !has_nonlinear_yaw_damper(small)) return out;
+  if (settings.yaw_dampers == YawDamperLinearization::zero_amplitude || !has_nonlinear_yaw_damper(params)) return out;
   // Start from the zero-amplitude linearization's hunting mode, then fit the
-  // equivalents at the frequency their own model's hunting mode has.
+  // equivalents, from the dampers as built, at the frequency their own model's
+  // hunting mode has.
   double frequency = hunting_frequency(out.modal, speed);
   out.converged = false;
   for (out.iterations = 1; out.iterations <= settings.max_iterations; ++out.iterations) {
     vehicle::VehicleParams equivalent = small;
-    out.equivalents = equivalent_yaw_dampers(equivalent, settings.amplitude, frequency);
+    out.equivalents = equivalent_yaw_dampers(equivalent, params, settings.amplitude, frequency);
     out.equivalent_frequency = frequency;
     out.modal = analyse_model(equivalent, speed, settings.step_scale, tables);
     const double next = hunting_frequency(out.modal, speed);
@@ -61,7 +111,33 @@ SpeedAnalysis analyse_speed(const vehicle::VehicleParams& params, double speed, 
     frequency = next;
   }
   if (!out.converged) out.iterations = settings.max_iterations;
+  // Every weakly damped mode far from that frequency, at its own.
+  for (std::size_t i = 0; i < out.modal.modes.size(); ++i) {
+    const Mode& m = out.modal.modes[i];
+    if (m.frequency <= 0.0 || (out.modal.hunting && i == *out.modal.hunting)) continue;
+    if (m.damping_ratio >= kRefitDampingRatio) continue;
+    if (std::abs(m.frequency - out.equivalent_frequency) <= kRefitFrequencyBand * out.equivalent_frequency) continue;
+    OwnFrequencyMode r = refit_at_own_frequency(params, small, out, i, settings, tables);
+    for (std::size_t k = 0; k < out.own_frequency.size() && !r.same_as; ++k)
+      if (std::abs(out.own_frequency[k].mode.eigenvalue - r.mode.eigenvalue) <= 1e-9 * std::abs(r.mode.eigenvalue))
+        r.same_as = k;
+    out.own_frequency.push_back(std::move(r));
+  }
   return out;
+}
+
+Mode SpeedAnalysis::least_stable_mode() const {
+  std::optional<Mode> worst;
+  auto consider = [&](const Mode& m) {
+    if (!worst || m.eigenvalue.real() > worst->eigenvalue.real()) worst = m;
+  };
+  for (std::size_t i = 0; i < modal.modes.size(); ++i) {
+    const bool refitted = std::any_of(own_frequency.begin(), own_frequency.end(),
+                                      [&](const OwnFrequencyMode& o) { return o.index == i; });
+    if (!refitted) consider(modal.modes[i]);
+  }
+  for (const OwnFrequencyMode& o : own_frequency) consider(o.mode);
+  return worst ? *worst : Mode{};
 }
 
 }  // namespace raildyn::eigen

@@ -17,15 +17,46 @@ class ContactTableStore;  // wheelrail/contact_table_store.hpp
 
 namespace raildyn::eigen {
 
+/// A weakly damped oscillatory mode far from the hunting mode's frequency, analysed
+/// again with the equivalent dampers fitted at its own frequency (iterated, the mode
+/// followed by its shape): a yaw damper's first harmonic depends on the frequency, so
+/// a mode judged with the equivalents of another frequency is not judged at all
+/// (hs_emu at 1353 mm: a 1.65 Hz carbody mode with the dampers fitted at the 42 Hz
+/// running-gear mode, where the hydraulic damper's c is 125 instead of 745 kN·s/m).
+struct OwnFrequencyMode {
+  std::size_t index = 0;                    ///< the mode in SpeedAnalysis::modal (the hunting mode's fit)
+  Mode mode;                                ///< the same mode at its own frequency's fit
+  double fit_frequency = 0.0;               ///< [Hz]
+  std::vector<EquivalentDamper> equivalents;
+  int iterations = 0;
+  bool converged = true;
+  /// Two modes at the hunting mode's fit may be one at their own frequency (the
+  /// carbody's lateral pair of hs_emu): the earlier entry of own_frequency it ends on.
+  std::optional<std::size_t> same_as;
+};
+
 struct SpeedAnalysis {
   double speed = 0.0;  ///< V [m/s]
-  ModalAnalysis modal;
+  ModalAnalysis modal;  ///< every mode with the equivalents at equivalent_frequency (the hunting mode's)
   /// Equivalent linearization only (empty without nonlinear yaw dampers or with zero_amplitude).
   std::vector<EquivalentDamper> equivalents;
   double equivalent_frequency = 0.0;  ///< frequency the equivalents were fitted at [Hz]
   int iterations = 0;                 ///< frequency iterations made
   bool converged = true;              ///< the frequency settled within the tolerance
+  /// Equivalent linearization only: the modes of `modal` refitted at their own frequency
+  /// (oscillatory, damping ratio below kRefitDampingRatio there, frequency more than
+  /// kRefitFrequencyBand away from equivalent_frequency).
+  std::vector<OwnFrequencyMode> own_frequency;
+
+  /// The least stable mode, each mode taken at its own frequency's fit where refitted.
+  Mode least_stable_mode() const;
+  bool stable() const { return modal.modes.empty() || least_stable_mode().eigenvalue.real() <= kStabilityThreshold; }
 };
+
+/// Modes with a damping ratio below this at the hunting mode's fit are refitted at their own frequency [-].
+inline constexpr double kRefitDampingRatio = 0.10;
+/// ... when their frequency is more than this fraction away from the fit frequency [-].
+inline constexpr double kRefitFrequencyBand = 0.10;
 
 /// Whether `params` has a yaw damper that is not a linear Maxwell element.
 bool has_nonlinear_yaw_damper(const vehicle::VehicleParams& params);

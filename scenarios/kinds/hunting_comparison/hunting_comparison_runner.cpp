@@ -17,7 +17,7 @@ LinearResult linear_critical_speed(const vehicle::VehicleParams& vehicle, const 
     const eigen::CriticalSpeedResult r = eigen::critical_speed(vehicle, s.linearization, s.critical_speed, tables);
     out.critical_speed = r.speed;
     if (r.at_unstable) {
-      const eigen::Mode& m = r.at_unstable->modal.modes.at(r.at_unstable->modal.least_stable);
+      const eigen::Mode m = r.at_unstable->least_stable_mode();
       out.hunting_frequency = m.frequency;
       out.mode = m.name;
     }
