@@ -32,6 +32,8 @@ namespace {
 // The contact tables of every model in this file: one build per wheel/rail pairing,
 // as one scenario run shares them (wheelrail/contact_table_store.hpp).
 vehicle::ContactTableStore test_tables;
+DescribingFunctionStore test_dampers;
+const LinearStores test_stores{test_tables, test_dampers};
 
 vehicle::ModelOptions fixed_wheelsets() {
   vehicle::ModelOptions o;
@@ -150,7 +152,7 @@ TEST(Eigen, AtRestFrequenciesMatchTheHandFormulas) {
   c.carbody_free = {false, false, true, false, true, false};
   const SpeedAnalysis a =
       analyse_speed(vehicle::testing::hs_emu_car(vehicle::testing::s1002_wheel_rail(), fixed_wheelsets(), c), 0.0, {},
-                    test_tables);
+                    test_stores);
   const double m = 43862.5, iyy = 1.654e6, kx = 0.16e6, kz = 0.19e6, l = 8.75, h = 1.51 - 0.97, g = 9.81;
   const double bounce = std::sqrt(4 * kz / m) / (2 * M_PI);
   const double pitch = std::sqrt((4 * kz * l * l + 4 * kx * h * h - m * g * h) / iyy) / (2 * M_PI);
@@ -170,7 +172,7 @@ TEST(Eigen, EquivalentMaxwellBelowTheKneeIsTheLowSpeedBranch) {
   LinearizationSettings s;
   s.amplitude = 0.02e-3;
   const SpeedAnalysis a =
-      analyse_speed(vehicle::testing::hs_emu_car(vehicle::testing::s1002_wheel_rail(), {}), 60.0, s, test_tables);
+      analyse_speed(vehicle::testing::hs_emu_car(vehicle::testing::s1002_wheel_rail(), {}), 60.0, s, test_stores);
   ASSERT_EQ(a.equivalents.size(), 4u);
   EXPECT_TRUE(a.converged);
   ASSERT_TRUE(a.modal.hunting.has_value());
@@ -238,7 +240,7 @@ TEST(Eigen, CriticalSpeedOfTheRestrainedWheelsetIsTheQuarticRoot) {
   s.speed_max = 400.0;
   s.scan_step = 25.0;
   s.tolerance = 1e-3;
-  const CriticalSpeedResult r = critical_speed(p, {}, s, test_tables);
+  const CriticalSpeedResult r = critical_speed(p, {}, s, test_stores);
   ASSERT_TRUE(r.speed.has_value());
   ASSERT_TRUE(r.at_unstable.has_value());
   const Mode& hunting = r.at_unstable->modal.modes[r.at_unstable->modal.least_stable];
@@ -268,7 +270,7 @@ SpeedAnalysis bounce_and_pitch(const std::string& file, std::vector<input::Overr
       s->damping.setZero();
       s->rotational_damping.setZero();
     }
-  return analyse_speed(p, 0.0, {}, test_tables);
+  return analyse_speed(p, 0.0, {}, test_stores);
 }
 
 /// Bounce sqrt(4 kz/m)/2π and pitch sqrt((4 kz l² + 4 kx h² − m g h)/Iyy)/2π on

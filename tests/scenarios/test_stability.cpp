@@ -16,6 +16,7 @@ namespace {
 // The contact tables of every model in this file: one build per wheel/rail pairing,
 // as one scenario run shares them (wheelrail/contact_table_store.hpp).
 vehicle::ContactTableStore test_tables;
+eigen::DescribingFunctionStore test_dampers;
 
 /// The eigen kind's linear critical speed of the linear bogie [m/s] and its hunting frequency [Hz].
 std::pair<double, double> eigen_critical_speed(const vehicle::VehicleParams& p) {
@@ -24,7 +25,7 @@ std::pair<double, double> eigen_critical_speed(const vehicle::VehicleParams& p) 
   s.speed_max = 200.0;
   s.scan_step = 10.0;
   s.tolerance = 1e-3;
-  const eigen::CriticalSpeedResult r = eigen::critical_speed(p, {}, s, test_tables);
+  const eigen::CriticalSpeedResult r = eigen::critical_speed(p, {}, s, eigen::LinearStores{test_tables, test_dampers});
   if (!r.speed || !r.at_unstable) throw std::runtime_error("the linear bogie has no linear critical speed below 200 m/s");
   return {*r.speed, r.at_unstable->modal.modes.at(r.at_unstable->modal.least_stable).frequency};
 }

@@ -5,6 +5,7 @@
 // artefact of a closed check valve).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -95,6 +96,33 @@ TEST(SteadyFirstHarmonic, EquivalentElementHasTheDampersFirstHarmonic) {
   EXPECT_NEAR(e.point.dynamic_damping, h.point.dynamic_damping, 0.01 * std::abs(h.point.dynamic_damping));
 }
 
+// The first harmonics of an analysis come from a grid of steady-state tests, 48 per
+// decade, interpolated by cubics in ln f: against a direct steady-state test at
+// frequencies between grid points from 1 to 50 Hz (the carbody, hunting and
+// running-gear modes of hs_emu), k' and c' agree within 1e-4 of each.
+TEST(SteadyFirstHarmonic, TheGridOfADescribingFunctionStoreInterpolatesTheSteadyState) {
+  const auto damper_file = input::load_damper_file(kData + "dampers/production.yaml").params;
+  eigen::DescribingFunctionStore store;
+  double worst = 0.0;
+  for (const double f : {1.169, 1.652, 3.3, 6.434, 7.711, 9.296, 14.2, 28.186, 37.37, 41.823, 47.9}) {
+    const characterization::SteadyFirstHarmonic g = store.first_harmonic(damper_file, 1e-3, f);
+    const characterization::SteadyFirstHarmonic d =
+        characterization::steady_first_harmonic(*production(), 1e-3, f, tight());
+    const double dk = std::abs(g.point.dynamic_stiffness - d.point.dynamic_stiffness) / std::abs(d.point.dynamic_stiffness);
+    const double dc = std::abs(g.point.dynamic_damping - d.point.dynamic_damping) / std::abs(d.point.dynamic_damping);
+    std::printf("%7.3f Hz: k' %.6g / %.6g, c' %.6g / %.6g (grid / direct): %.1e, %.1e\n", f, g.point.dynamic_stiffness,
+                d.point.dynamic_stiffness, g.point.dynamic_damping, d.point.dynamic_damping, dk, dc);
+    worst = std::max({worst, dk, dc});
+    EXPECT_LT(dk, 1e-4) << f << " Hz";
+    EXPECT_LT(dc, 1e-4) << f << " Hz";
+  }
+  std::printf("worst relative difference %.2e, %zu grid tests\n", worst, store.tests());
+  // A second request near a frequency already asked runs no new test.
+  const std::size_t tests = store.tests();
+  (void)store.first_harmonic(damper_file, 1e-3, 9.3);
+  EXPECT_EQ(store.tests(), tests);
+}
+
 // The eigen kind's equivalent linearization takes the damper as built: the series
 // stiffness of hs_emu's hydraulic equivalent is the rig's with the check valve
 // working (about 8 MN/m), not the closed valve's of the small-signal laws (about
@@ -103,17 +131,19 @@ TEST(SteadyFirstHarmonic, EigenEquivalentIsTheDamperAsBuilt) {
   const vehicle::VehicleParams hs_emu = input::load_vehicle_file(kData + "vehicles/hs_emu.yaml",
                                                                  {{"wheel_rail.back_to_back", "1360 mm"}});
   vehicle::ContactTableStore tables;
+  eigen::DescribingFunctionStore dampers;
   eigen::LinearizationSettings s;
   s.amplitude = 1e-3;
-  const eigen::SpeedAnalysis a = eigen::analyse_speed(hs_emu, 400.0 / 3.6, s, tables);
+  const eigen::SpeedAnalysis a = eigen::analyse_speed(hs_emu, 400.0 / 3.6, s, {tables, dampers});
   ASSERT_EQ(a.equivalents.size(), 4u);
   const eigen::EquivalentDamper& e = a.equivalents.front();
   EXPECT_EQ(e.frequency, a.equivalent_frequency);
   EXPECT_EQ(e.amplitude, 1e-3);
   const characterization::SteadyFirstHarmonic built =
       characterization::steady_first_harmonic(*production(), 1e-3, e.frequency, tight());
-  EXPECT_NEAR(e.dynamic_stiffness, built.point.dynamic_stiffness, 1e-9 * std::abs(built.point.dynamic_stiffness));
-  EXPECT_NEAR(e.dynamic_damping, built.point.dynamic_damping, 1e-9 * std::abs(built.point.dynamic_damping));
+  // (the analysis interpolates on its grid of steady-state tests: within 1e-4 of k', c')
+  EXPECT_NEAR(e.dynamic_stiffness, built.point.dynamic_stiffness, 1e-4 * std::abs(built.point.dynamic_stiffness));
+  EXPECT_NEAR(e.dynamic_damping, built.point.dynamic_damping, 1e-4 * std::abs(built.point.dynamic_damping));
   // The small-signal damper (friction off, check valve closed) is another element.
   const vehicle::VehicleParams small = eigen::small_signal_params(hs_emu);
   for (const vehicle::ElementParams& el : small.elements)
@@ -138,9 +168,10 @@ TEST(SteadyFirstHarmonic, EigenEquivalentIsTheDamperAsBuilt) {
 TEST(SteadyFirstHarmonic, EachWeaklyDampedModeIsJudgedAtItsOwnFrequency) {
   const vehicle::VehicleParams hs_emu = input::load_vehicle_file(kData + "vehicles/hs_emu.yaml");
   vehicle::ContactTableStore tables;
+  eigen::DescribingFunctionStore dampers;
   eigen::LinearizationSettings s;
   s.amplitude = 1e-3;
-  const eigen::SpeedAnalysis a = eigen::analyse_speed(hs_emu, 440.0 / 3.6, s, tables);
+  const eigen::SpeedAnalysis a = eigen::analyse_speed(hs_emu, 440.0 / 3.6, s, {tables, dampers});
   ASSERT_GT(a.equivalent_frequency, 30.0);
   bool carbody = false;
   for (const eigen::OwnFrequencyMode& o : a.own_frequency) {

@@ -5,11 +5,11 @@
 namespace raildyn::eigen {
 
 CriticalSpeedResult critical_speed(const vehicle::VehicleParams& params, const LinearizationSettings& linearization,
-                                   const CriticalSpeedSettings& settings, vehicle::ContactTableStore& tables,
+                                   const CriticalSpeedSettings& settings, const LinearStores& stores,
                                    const SpeedProgress& progress) {
   CriticalSpeedResult out;
   auto analyse = [&](double v) {
-    SpeedAnalysis a = analyse_speed(params, v, linearization, tables);
+    SpeedAnalysis a = analyse_speed(params, v, linearization, stores);
     const Mode worst = a.least_stable_mode();
     out.history.push_back({v, worst.eigenvalue.real(), worst.frequency});
     if (progress) progress(a);

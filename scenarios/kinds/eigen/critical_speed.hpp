@@ -33,9 +33,9 @@ struct CriticalSpeedResult {
 /// Called after each speed analysed (for progress).
 using SpeedProgress = std::function<void(const SpeedAnalysis&)>;
 
-/// The analyses themselves throw as analyse_speed does; contact tables from `tables`.
+/// The analyses themselves throw as analyse_speed does; they share `stores`.
 CriticalSpeedResult critical_speed(const vehicle::VehicleParams& params, const LinearizationSettings& linearization,
-                                   const CriticalSpeedSettings& settings, vehicle::ContactTableStore& tables,
+                                   const CriticalSpeedSettings& settings, const LinearStores& stores,
                                    const SpeedProgress& progress = {});
 
 }  // namespace raildyn::eigen

@@ -16,6 +16,7 @@ namespace raildyn::eigen {
 
 int Kind::run(const run::RunContext& context, const Scenario& scenario) {
   vehicle::ContactTableStore tables;  // this run's: built once per wheel/rail pairing, shared by every model
+  DescribingFunctionStore dampers;    // this run's yaw-damper first harmonics, shared by every analysis
   for (const NamedVehicle& v : scenario.vehicles) {
     try {
       const vehicle::VehicleModel model(small_signal_params(v.params), {}, tables);
@@ -28,7 +29,7 @@ int Kind::run(const run::RunContext& context, const Scenario& scenario) {
   std::size_t index = 0;
   const std::size_t count = scenario.vehicles.size() * (scenario.speeds.size() + (scenario.critical_speed ? 1 : 0));
   const EigenResult result = run_eigen(
-      scenario, tables, [&](const std::string& v, const std::string& what) { run::progress_line(v, what, index++, count); });
+      scenario, LinearStores{tables, dampers}, [&](const std::string& v, const std::string& what) { run::progress_line(v, what, index++, count); });
   run::end_progress();
 
   std::optional<run::FailureReport> failure;

@@ -8,24 +8,24 @@
 
 namespace raildyn::eigen {
 
-EigenResult run_eigen(const EigenScenario& scenario, vehicle::ContactTableStore& tables, const EigenProgress& progress) {
+EigenResult run_eigen(const EigenScenario& scenario, const LinearStores& stores, const EigenProgress& progress) {
   EigenResult out;
   for (const NamedVehicle& v : scenario.vehicles) {
     VehicleResult r;
     r.name = v.name;
     double speed = 0.0;
     try {
-      const vehicle::VehicleModel model(small_signal_params(v.params), {}, tables);
+      const vehicle::VehicleModel model(small_signal_params(v.params), {}, stores.tables);
       for (std::size_t i = 0; i < model.num_q(); ++i) r.coordinates.push_back(model.state_name(i));
       for (const double s : scenario.speeds) {
         speed = s;
         if (progress) progress(v.name, fmt::format("{:.1f} km/h", s * 3.6));
-        r.speeds.push_back(analyse_speed(v.params, s, scenario.linearization, tables));
+        r.speeds.push_back(analyse_speed(v.params, s, scenario.linearization, stores));
       }
       if (scenario.critical_speed) {
         if (progress) progress(v.name, "critical speed");
         speed = scenario.critical_speed->speed_min;
-        r.critical = critical_speed(v.params, scenario.linearization, *scenario.critical_speed, tables,
+        r.critical = critical_speed(v.params, scenario.linearization, *scenario.critical_speed, stores,
                                     [&](const SpeedAnalysis& a) { speed = a.speed; });
       }
     } catch (const std::exception& e) {

@@ -34,7 +34,7 @@ struct EigenResult {
 using EigenProgress = std::function<void(const std::string&, const std::string&)>;
 
 /// Never throws for a failed analysis: it is returned in `failure` with what was done.
-EigenResult run_eigen(const EigenScenario& scenario, vehicle::ContactTableStore& tables,
+EigenResult run_eigen(const EigenScenario& scenario, const LinearStores& stores,
                       const EigenProgress& progress = {});
 
 }  // namespace raildyn::eigen

@@ -2,13 +2,11 @@
 
 #include <cmath>
 #include <complex>
-#include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "scenarios/input/damper_loader.hpp"
-#include "scenarios/kinds/damper_characterization/steady_first_harmonic.hpp"
 #include "scenarios/kinds/damper_rig/rig_runner.hpp"
 
 namespace raildyn::eigen {
@@ -73,15 +71,9 @@ bool is_nonlinear_damper(const vehicle::DamperModelParams& model) {
 
 std::vector<EquivalentDamper> equivalent_yaw_dampers(vehicle::VehicleParams& linearized,
                                                      const vehicle::VehicleParams& as_built, double amplitude,
-                                                     double frequency) {
+                                                     double frequency, DescribingFunctionStore& dampers) {
   if (linearized.elements.size() != as_built.elements.size())
     throw std::invalid_argument("equivalent_yaw_dampers: the linearized vehicle has other elements than the one as built");
-  // Tight: where ωc ≫ k_s (bogie-yaw frequencies) c follows from the small
-  // imaginary part of 1/K*, which amplifies the rig's integration error by ωc/k_s
-  // (rtol 1e-6 gave c 0.5 % low at 40 Hz).
-  rig::RigSolverSettings solver;
-  solver.relative_tolerance = 1e-9;
-  std::map<std::string, characterization::SteadyFirstHarmonic> done;  // by the damper's resolved YAML
   std::vector<EquivalentDamper> out;
   for (std::size_t i = 0; i < linearized.elements.size(); ++i) {
     vehicle::ElementParams& e = linearized.elements[i];
@@ -92,19 +84,15 @@ std::vector<EquivalentDamper> equivalent_yaw_dampers(vehicle::VehicleParams& lin
     if (built.name != e.name || built_damper == nullptr)
       throw std::invalid_argument("equivalent_yaw_dampers: element " + e.name + " differs in the vehicle as built");
     if (!is_nonlinear_damper(built_damper->model)) continue;
-    const std::string key = input::damper_yaml(built_damper->model);
-    auto it = done.find(key);
-    if (it == done.end()) {
-      const auto element = rig::make_damper({e.name, built_damper->model});
-      try {
-        it = done.emplace(key, characterization::steady_first_harmonic(*element, amplitude, frequency, solver)).first;
-      } catch (const std::runtime_error& x) {
-        throw std::runtime_error(fmt::format("equivalent linearization of '{}': {}", e.name, x.what()));
-      }
+    characterization::SteadyFirstHarmonic h;
+    try {
+      h = dampers.first_harmonic(built_damper->model, amplitude, frequency);
+    } catch (const std::runtime_error& x) {
+      throw std::runtime_error(fmt::format("equivalent linearization of '{}': {}", e.name, x.what()));
     }
-    const characterization::DynamicPoint& p = it->second.point;
-    const damper::MaxwellDamperParams m = maxwell_of_first_harmonic(p.dynamic_stiffness, p.dynamic_damping, frequency);
-    out.push_back({e.name, amplitude, frequency, p.dynamic_stiffness, p.dynamic_damping, it->second.cycles,
+    const damper::MaxwellDamperParams m =
+        maxwell_of_first_harmonic(h.point.dynamic_stiffness, h.point.dynamic_damping, frequency);
+    out.push_back({e.name, amplitude, frequency, h.point.dynamic_stiffness, h.point.dynamic_damping, h.cycles,
                    m.series_stiffness, m.damping});
     yd->model = m;
   }

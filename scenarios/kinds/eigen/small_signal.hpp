@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "damper/maxwell_damper_params.hpp"
+#include "scenarios/kinds/eigen/describing_function_store.hpp"
 #include "scenarios/kinds/eigen/eigen_settings.hpp"
 #include "vehicle/vehicle_params.hpp"
 
@@ -45,13 +46,13 @@ struct EquivalentDamper {
 /// element of the first harmonic of the same element's damper in `as_built` (the
 /// vehicle as given, before small_signal_params: valves, friction, joints as the
 /// damper has them), in a sine test of `amplitude` [m] at `frequency` [Hz] on the
-/// simulated rig in periodic steady state (characterization::steady_first_harmonic).
-/// Linear Maxwell elements are kept. Dampers with the same parameters are
-/// characterized once. Throws std::runtime_error if a rig test fails or finds no
-/// steady state, std::invalid_argument if the two vehicles' elements differ.
+/// simulated rig in periodic steady state (characterization::steady_first_harmonic,
+/// on the frequency grid of `dampers`). Linear Maxwell elements are kept. Throws
+/// std::runtime_error if a rig test fails or finds no steady state,
+/// std::invalid_argument if the two vehicles' elements differ.
 std::vector<EquivalentDamper> equivalent_yaw_dampers(vehicle::VehicleParams& linearized,
                                                      const vehicle::VehicleParams& as_built, double amplitude,
-                                                     double frequency);
+                                                     double frequency, DescribingFunctionStore& dampers);
 
 /// Whether a line damper's model is nonlinear (hydraulic, or a Maxwell element
 /// with a bilinear or tabulated dashpot): the ones `equivalent` replaces.

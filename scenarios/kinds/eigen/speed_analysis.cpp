@@ -47,7 +47,7 @@ std::optional<std::size_t> follow(const ModalAnalysis& m, const Eigen::VectorXcd
 /// Mode `index` of `out.modal` with the equivalents iterated to its own frequency.
 OwnFrequencyMode refit_at_own_frequency(const vehicle::VehicleParams& params, const vehicle::VehicleParams& small,
                                         const SpeedAnalysis& out, std::size_t index,
-                                        const LinearizationSettings& settings, vehicle::ContactTableStore& tables) {
+                                        const LinearizationSettings& settings, const LinearStores& stores) {
   OwnFrequencyMode r;
   r.index = index;
   r.mode = out.modal.modes[index];
@@ -55,9 +55,9 @@ OwnFrequencyMode refit_at_own_frequency(const vehicle::VehicleParams& params, co
   double frequency = r.mode.frequency;
   for (r.iterations = 1; r.iterations <= settings.max_iterations; ++r.iterations) {
     vehicle::VehicleParams equivalent = small;
-    r.equivalents = equivalent_yaw_dampers(equivalent, params, settings.amplitude, frequency);
+    r.equivalents = equivalent_yaw_dampers(equivalent, params, settings.amplitude, frequency, stores.dampers);
     r.fit_frequency = frequency;
-    const ModalAnalysis m = analyse_model(equivalent, out.speed, settings.step_scale, tables);
+    const ModalAnalysis m = analyse_model(equivalent, out.speed, settings.step_scale, stores.tables);
     const std::optional<std::size_t> same = follow(m, r.mode.shape);
     if (!same) break;  // no oscillatory mode left: keep the last one found
     r.mode = m.modes[*same];
@@ -87,11 +87,11 @@ bool has_nonlinear_yaw_damper(const vehicle::VehicleParams& params) {
 }
 
 SpeedAnalysis analyse_speed(const vehicle::VehicleParams& params, double speed, const LinearizationSettings& settings,
-                            vehicle::ContactTableStore& tables) {
+                            const LinearStores& stores) {
   const vehicle::VehicleParams small = small_signal_params(params);
   SpeedAnalysis out;
   out.speed = speed;
-  out.modal = analyse_model(small, speed, settings.step_scale, tables);
+  out.modal = analyse_model(small, speed, settings.step_scale, stores.tables);
   if (settings.yaw_dampers == YawDamperLinearization::zero_amplitude || !has_nonlinear_yaw_damper(params)) return out;
   // Start from the zero-amplitude linearization's hunting mode, then fit the
   // equivalents, from the dampers as built, at the frequency their own model's
@@ -100,9 +100,9 @@ SpeedAnalysis analyse_speed(const vehicle::VehicleParams& params, double speed, 
   out.converged = false;
   for (out.iterations = 1; out.iterations <= settings.max_iterations; ++out.iterations) {
     vehicle::VehicleParams equivalent = small;
-    out.equivalents = equivalent_yaw_dampers(equivalent, params, settings.amplitude, frequency);
+    out.equivalents = equivalent_yaw_dampers(equivalent, params, settings.amplitude, frequency, stores.dampers);
     out.equivalent_frequency = frequency;
-    out.modal = analyse_model(equivalent, speed, settings.step_scale, tables);
+    out.modal = analyse_model(equivalent, speed, settings.step_scale, stores.tables);
     const double next = hunting_frequency(out.modal, speed);
     if (std::abs(next - frequency) <= settings.frequency_tolerance * frequency) {
       out.converged = true;
@@ -117,7 +117,7 @@ SpeedAnalysis analyse_speed(const vehicle::VehicleParams& params, double speed, 
     if (m.frequency <= 0.0 || (out.modal.hunting && i == *out.modal.hunting)) continue;
     if (m.damping_ratio >= kRefitDampingRatio) continue;
     if (std::abs(m.frequency - out.equivalent_frequency) <= kRefitFrequencyBand * out.equivalent_frequency) continue;
-    OwnFrequencyMode r = refit_at_own_frequency(params, small, out, i, settings, tables);
+    OwnFrequencyMode r = refit_at_own_frequency(params, small, out, i, settings, stores);
     for (std::size_t k = 0; k < out.own_frequency.size() && !r.same_as; ++k)
       if (std::abs(out.own_frequency[k].mode.eigenvalue - r.mode.eigenvalue) <= 1e-9 * std::abs(r.mode.eigenvalue))
         r.same_as = k;

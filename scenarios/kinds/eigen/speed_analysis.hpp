@@ -17,6 +17,13 @@ class ContactTableStore;  // wheelrail/contact_table_store.hpp
 
 namespace raildyn::eigen {
 
+/// What the linear analyses of one run share, owned by the kind's run and passed in:
+/// the contact tables and the yaw dampers' first harmonics.
+struct LinearStores {
+  vehicle::ContactTableStore& tables;
+  DescribingFunctionStore& dampers;
+};
+
 /// A weakly damped oscillatory mode far from the hunting mode's frequency, analysed
 /// again with the equivalent dampers fitted at its own frequency (iterated, the mode
 /// followed by its shape): a yaw damper's first harmonic depends on the frequency, so
@@ -62,11 +69,11 @@ inline constexpr double kRefitFrequencyBand = 0.10;
 bool has_nonlinear_yaw_damper(const vehicle::VehicleParams& params);
 
 /// `params` as given by the user (small_signal_params is applied here); the models
-/// take their contact tables from `tables` (the run's store). Throws
+/// take their contact tables and the dampers' first harmonics from `stores`. Throws
 /// std::invalid_argument for bad parameters or a speed below 1 m/s with free
 /// wheelsets, std::runtime_error if the equilibrium or a rig test fails, or the
 /// model has no oscillatory mode when an equivalent frequency is needed.
 SpeedAnalysis analyse_speed(const vehicle::VehicleParams& params, double speed, const LinearizationSettings& settings,
-                            vehicle::ContactTableStore& tables);
+                            const LinearStores& stores);
 
 }  // namespace raildyn::eigen

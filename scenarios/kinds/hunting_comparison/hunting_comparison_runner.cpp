@@ -11,10 +11,10 @@ namespace raildyn::hunting_comparison {
 namespace {
 
 LinearResult linear_critical_speed(const vehicle::VehicleParams& vehicle, const LinearSettings& s,
-                                   vehicle::ContactTableStore& tables) {
+                                   const eigen::LinearStores& stores) {
   LinearResult out;
   try {
-    const eigen::CriticalSpeedResult r = eigen::critical_speed(vehicle, s.linearization, s.critical_speed, tables);
+    const eigen::CriticalSpeedResult r = eigen::critical_speed(vehicle, s.linearization, s.critical_speed, stores);
     out.critical_speed = r.speed;
     if (r.at_unstable) {
       const eigen::Mode m = r.at_unstable->least_stable_mode();
@@ -36,12 +36,13 @@ HuntingComparisonResult run_hunting_comparison(const HuntingComparisonScenario& 
                                                vehicle::ContactTableStore& tables,
                                                const ComparisonProgress& progress) {
   HuntingComparisonResult out;
+  eigen::DescribingFunctionStore dampers;  // the yaw dampers' first harmonics, shared by the variants' analyses
   for (const Variant& v : scenario.variants) {
     VariantResult r;
     r.name = v.name;
     if (scenario.linear) {
       if (progress) progress(v.name, "linear critical speed");
-      r.linear = linear_critical_speed(v.vehicle, *scenario.linear, tables);
+      r.linear = linear_critical_speed(v.vehicle, *scenario.linear, eigen::LinearStores{tables, dampers});
     }
     r.study = stability::run_study(v.vehicle, scenario.study, tables, scenario.history_speed,
                                    [&](const std::string& what) { if (progress) progress(v.name, what); });
