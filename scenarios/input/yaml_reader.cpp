@@ -715,12 +715,16 @@ void Reader::finish() {
   for (const auto& o : c.overrides) {
     if (o.used) continue;
     const auto near = nearest(o.assignment.path, c.known_paths);
+    // A key the loader asked about (has()) but did not read is known: it is no typo, and
+    // suggesting the very path given would only confuse.
+    const bool known = near && *near == o.assignment.path;
     add_error(c,
               o.origin ? o.origin->at
                        : Location{fmt::format("--set {}={}", o.assignment.path, o.assignment.value), 0, 0},
               o.origin ? o.origin->key_path : o.assignment.path,
-              fmt::format("unused override: no such key path{}",
-                          near ? fmt::format(" (did you mean '{}'?)", *near) : std::string()));
+              known ? std::string("unused override: the key exists, but nothing this scenario runs reads it")
+                    : fmt::format("unused override: no such key path{}",
+                                  near ? fmt::format(" (did you mean '{}'?)", *near) : std::string()));
   }
   if (c.errors.empty()) return;
   std::stable_sort(c.errors.begin(), c.errors.end(), [](const Diagnostic& a, const Diagnostic& b) {

@@ -16,6 +16,7 @@
 #include "scenarios/input/damper_loader.hpp"
 #include "scenarios/input/vehicle_loader.hpp"
 #include "scenarios/kinds/eigen/critical_speed.hpp"
+#include "scenarios/kinds/eigen/eigen_report.hpp"
 #include "scenarios/kinds/eigen/linearization.hpp"
 #include "scenarios/registry/scenario_file.hpp"
 #include "vehicle/equilibrium.hpp"
@@ -340,4 +341,43 @@ TEST(Eigen, RejectsThePaperSqrtLaminarLaw) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("bogie1_l_yaw_damper"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+Mode mode_at(double frequency, double real_part, const std::string& name) {
+  Mode m;
+  m.eigenvalue = {real_part, 2.0 * M_PI * frequency};
+  m.frequency = frequency;
+  m.damping_ratio = -real_part / std::abs(m.eigenvalue);
+  m.name = name;
+  m.share = 0.5;
+  return m;
+}
+
+}  // namespace
+
+// The report's table leaves stable modes above 30 Hz and real ones to the file,
+// but never an unstable mode (hs_emu at 1361 mm: the 37 Hz wheelset-yaw mode that
+// decides V_lin was hidden by a table that said UNSTABLE).
+TEST(Eigen, ReportShowsEveryUnstableModeWhateverItsFrequency) {
+  EigenScenario scenario;
+  scenario.linearization.yaw_dampers = YawDamperLinearization::zero_amplitude;
+  EigenResult result;
+  VehicleResult v;
+  v.name = "car";
+  SpeedAnalysis a;
+  a.speed = 80.0;
+  a.modal.modes = {mode_at(1.0, -0.5, "carbody/y"), mode_at(37.0, 3.0, "ws2/yaw"), mode_at(50.0, -20.0, "bogie1/x"),
+                   mode_at(0.0, 0.2, "ws1/y"), mode_at(0.0, -4.0, "ws2/y")};
+  a.modal.least_stable = 1;
+  v.speeds.push_back(a);
+  result.vehicles.push_back(v);
+  const std::string report = format_eigen_report(scenario, result);
+  EXPECT_NE(report.find("UNSTABLE, max Re 3 1/s (ws2/yaw, 37.000 Hz)"), std::string::npos) << report;
+  EXPECT_NE(report.find(" 37.000     -1.29   ws2/yaw (50 %)  UNSTABLE"), std::string::npos) << report;
+  EXPECT_NE(report.find("  0.000   -100.00   ws1/y (50 %)  UNSTABLE"), std::string::npos) << report;  // real, growing
+  EXPECT_EQ(report.find("bogie1/x"), std::string::npos) << report;  // stable, above 30 Hz
+  EXPECT_EQ(report.find("ws2/y "), std::string::npos) << report;    // stable, real
+  EXPECT_NE(report.find("(2 stable modes, real or above 30 Hz, are in the file only)"), std::string::npos) << report;
 }

@@ -267,6 +267,17 @@ TEST(YamlReader, OverridesWinAndNameTheirOrigin) {
             0u);
 }
 
+// A key a loader only asks about (has()) and does not read: an override of it is
+// unused, and the message says so once, without suggesting the key given.
+TEST(YamlReader, UnusedOverrideOfAKeyNotReadNeverSuggestsItself) {
+  Reader r = Reader::parse("mass: 3 kg\nspare: 1\n", "test.yaml", {parse_override("spare=2")});
+  double mass = 0.0;
+  r.field("mass", mass, Kind::mass);
+  (void)r.has("spare");
+  const std::string e = error_of([&] { r.finish(); });
+  EXPECT_EQ(e, "--set spare=2: spare: unused override: the key exists, but nothing this scenario runs reads it");
+}
+
 TEST(YamlReader, UnusedOverrideNamesTheNearestKeyPath) {
   EXPECT_EQ(load_error("mass: 3 kg\n", {parse_override("orifice.diamter=0.5 mm")}),
             "--set orifice.diamter=0.5 mm: orifice.diamter: unused override: no such key path (did you mean "

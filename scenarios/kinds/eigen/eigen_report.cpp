@@ -80,17 +80,18 @@ std::string format_eigen_report(const EigenScenario& scenario, const EigenResult
         out += format_equivalents(a.equivalents, "      ");
       }
       out += "    f [Hz]   zeta [%]   mode (share)\n";
-      std::size_t real_modes = 0;
+      std::size_t left_out = 0;
       for (const Mode& mode : m.modes) {
-        if (mode.frequency <= 0.0) {
-          ++real_modes;
+        // An unstable mode is always shown, whatever its frequency (a real one as f = 0).
+        const bool unstable = mode.eigenvalue.real() > kStabilityThreshold;
+        if (!unstable && (mode.frequency <= 0.0 || mode.frequency > kTableFrequencyLimit)) {
+          ++left_out;
           continue;
         }
-        if (mode.frequency > kTableFrequencyLimit) continue;
-        out += fmt::format("    {:7.3f}  {:8.2f}   {} ({:.0f} %)\n", mode.frequency, 100 * mode.damping_ratio,
-                           mode.name, 100 * mode.share);
+        out += fmt::format("    {:7.3f}  {:8.2f}   {} ({:.0f} %){}\n", mode.frequency, 100 * mode.damping_ratio,
+                           mode.name, 100 * mode.share, unstable ? "  UNSTABLE" : "");
       }
-      out += fmt::format("    ({} real modes and the modes above {:g} Hz are in the file)\n", real_modes,
+      out += fmt::format("    ({} stable modes, real or above {:g} Hz, are in the file only)\n", left_out,
                          kTableFrequencyLimit);
       if (!a.own_frequency.empty()) {
         out += fmt::format("    weakly damped modes (zeta < {:.0f} %) far from {:.3f} Hz, with the equivalents "

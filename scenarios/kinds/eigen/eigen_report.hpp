@@ -11,7 +11,8 @@
 
 namespace raildyn::eigen {
 
-/// Modes above this frequency are left out of the table (not of the file) [Hz].
+/// Stable modes above this frequency are left out of the table (not of the file); an
+/// unstable mode is always shown [Hz].
 inline constexpr double kTableFrequencyLimit = 30.0;
 
 std::string format_eigen_report(const EigenScenario& scenario, const EigenResult& result);
