@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "vehicle/vehicle_check.hpp"
 #include "wheelrail/contact_table_store.hpp"
 
 namespace raildyn::vehicle {
@@ -37,17 +38,9 @@ VehicleModel::VehicleModel(const VehicleParams& params, TrackInput track, Contac
 VehicleModel::VehicleModel(const VehicleParams& params, TrackInput track, ContactTableStore* tables)
     : params_(params), track_(std::move(track)) {
   const ModelOptions& opt = params_.options;
-  if (!(opt.gravity > 0.0)) fail("options.gravity: expected > 0 m/s^2, got " + num(opt.gravity));
+  if (const damper::ParameterErrors errors = check_vehicle(params_); !errors.empty()) throw errors.front();
   std::map<std::string, std::size_t> body_of;
-  for (std::size_t b = 0; b < params_.bodies.size(); ++b) {
-    const BodyParams& p = params_.bodies[b];
-    if (p.name.empty() || p.name == kTrackBody) fail("bodies[" + std::to_string(b) + "]: invalid name '" + p.name + "'");
-    if (!body_of.emplace(p.name, b).second) fail("body '" + p.name + "' is defined twice");
-    if (!(p.mass > 0.0) || !std::isfinite(p.mass)) fail("body '" + p.name + "': mass: expected > 0 kg, got " + num(p.mass));
-    for (int k = 0; k < 3; ++k)
-      if (!(p.inertia[k] > 0.0) || !std::isfinite(p.inertia[k]))
-        fail("body '" + p.name + "': inertia[" + std::to_string(k) + "]: expected > 0 kg*m^2, got " + num(p.inertia[k]));
-  }
+  for (std::size_t b = 0; b < params_.bodies.size(); ++b) body_of.emplace(params_.bodies[b].name, b);
   if (opt.gauge_tables == false && track_.irregularity) {
     const auto& g = track_.irregularity->samples(track::Channel::gauge);
     for (double v : g)
@@ -93,29 +86,17 @@ VehicleModel::VehicleModel(const VehicleParams& params, TrackInput track, Contac
   std::map<std::string, std::size_t> marker_of;
   for (std::size_t m = 0; m < params_.markers.size(); ++m) {
     const MarkerParams& p = params_.markers[m];
-    if (!marker_of.emplace(p.name, m).second) fail("marker '" + p.name + "' is defined twice");
+    marker_of.emplace(p.name, m);
     MarkerData d{kTrack, Eigen::Vector3d::Zero()};
     if (p.body != kTrackBody) {
-      const auto it = body_of.find(p.body);
-      if (it == body_of.end()) fail("marker '" + p.name + "': unknown body '" + p.body + "'");
-      d.body = it->second;
+      d.body = body_of.at(p.body);  // known: check_vehicle
       d.arm = p.position - body_position_[d.body];
     }
     markers_.push_back(d);
   }
 
-  std::set<std::string> element_names;
   for (const ElementParams& e : params_.elements) {
-    if (!element_names.insert(e.name).second) fail("force element '" + e.name + "' is defined twice");
-    const auto mi = marker_of.find(e.marker_i), mj = marker_of.find(e.marker_j);
-    if (mi == marker_of.end()) fail("force element '" + e.name + "': unknown marker '" + e.marker_i + "'");
-    if (mj == marker_of.end()) fail("force element '" + e.name + "': unknown marker '" + e.marker_j + "'");
-    const std::size_t bi = markers_[mi->second].body, bj = markers_[mj->second].body;
-    if (bi == bj) {
-      const std::string body = (bi == kTrack) ? std::string(kTrackBody) : params_.bodies[bi].name;
-      fail("force element '" + e.name + "' connects body '" + body + "' to itself (markers '" + e.marker_i +
-           "' and '" + e.marker_j + "')");
-    }
+    const auto mi = marker_of.find(e.marker_i), mj = marker_of.find(e.marker_j);  // known: check_vehicle
     const Eigen::Vector3d line = params_.markers[mj->second].position - params_.markers[mi->second].position;
     ElementData d{make_element(e, line), mi->second, mj->second, 0, 0};
     const std::vector<damper::StateInfo> info = d.model->state_info();

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,7 @@
 #include "scenarios/input/damper_loader.hpp"
 #include "scenarios/input/parameter_errors.hpp"
 #include "scenarios/input/wheelrail_reader.hpp"
+#include "vehicle/vehicle_check.hpp"
 #include "vehicle/yaw_damper_variants.hpp"
 
 namespace raildyn::input {
@@ -70,8 +72,8 @@ void read_free(Reader& r, std::array<bool, v::kDofCount>& free) {
 v::BodyParams read_body(Reader r, v::BodyKind kind) {
   v::BodyParams b;
   b.kind = kind;
-  r.field("mass", b.mass, Kind::mass, Check::positive());
-  read_vector3(r, "inertia", b.inertia, Kind::moment_of_inertia, Check::positive(), true);
+  r.field("mass", b.mass, Kind::mass);  // > 0: the model's rule (vehicle/vehicle_check.hpp), reported here
+  read_vector3(r, "inertia", b.inertia, Kind::moment_of_inertia, {}, true);
   if (kind == v::BodyKind::rigid) {
     r.field("height", b.position.z(), Kind::length);
     read_free(r, b.free);
@@ -141,10 +143,6 @@ std::optional<v::ElementParams> read_element(Reader& r, const Points& points,
     ends = false;
   }
   ends = ends && !e.marker_i.empty() && !e.marker_j.empty();
-  if (ends && points.at(e.marker_i).body == points.at(e.marker_j).body)
-    r.error("to", fmt::format("element '{}' connects body '{}' to itself (points '{}' and '{}'): a force element "
-                              "joins two bodies",
-                              e.name, points.at(e.marker_i).body, e.marker_i, e.marker_j));
 
   if (e.type == "spring_damper" || e.type == "bushing") {
     e.params = read_spring_damper(r, e.type == "bushing");
@@ -196,17 +194,46 @@ std::optional<v::ElementParams> read_element(Reader& r, const Points& points,
   return e;
 }
 
-std::vector<v::ElementParams> read_elements(std::vector<Reader> items, const Points& points,
-                                            const std::optional<DamperParams>& yaw_default) {
-  std::vector<v::ElementParams> elements;
-  for (Reader& r : items) {
-    std::optional<v::ElementParams> e = read_element(r, points, yaw_default);
-    if (!e) continue;
-    const bool twice = std::any_of(elements.begin(), elements.end(), [&](const auto& o) { return o.name == e->name; });
-    if (twice) r.error("name", fmt::format("force element '{}' is defined twice", e->name));
-    elements.push_back(std::move(*e));
-  }
+/// A force element as written, with the mapping it was read from (for the model's errors).
+struct ReadElement {
+  v::ElementParams params;
+  Reader from;
+};
+
+std::vector<ReadElement> read_elements(std::vector<Reader> items, const Points& points,
+                                       const std::optional<DamperParams>& yaw_default) {
+  std::vector<ReadElement> elements;
+  for (Reader& r : items)
+    if (std::optional<v::ElementParams> e = read_element(r, points, yaw_default)) elements.push_back({std::move(*e), r});
   return elements;
+}
+
+/// The mapping each body and each placed element of the vehicle was read from, so that
+/// the model's errors (vehicle::check_vehicle: "bodies.ws3.mass", "elements.bogie1_x_l.to")
+/// are reported at their keys.
+struct Origins {
+  std::map<std::string, Reader> bodies, elements;
+};
+
+void report_vehicle_errors(Reader& vehicle, const Origins& origins, const damper::ParameterErrors& errors) {
+  std::set<std::string> reported;  // a bogie's element, placed per bogie and side, is reported once at its key
+  for (const damper::ParameterError& e : errors) {
+    const std::string& field = e.field();
+    bool done = false;
+    for (const auto& [group, readers] : {std::pair{std::string("bodies."), &origins.bodies},
+                                         std::pair{std::string("elements."), &origins.elements}}) {
+      if (!field.starts_with(group)) continue;
+      const std::size_t dot = field.find('.', group.size());
+      if (dot == std::string::npos) break;
+      const auto it = readers->find(field.substr(group.size(), dot - group.size()));
+      if (it == readers->end()) break;
+      Reader r = it->second;
+      const std::string key = r.key_path(field.substr(dot + 1));
+      if (reported.insert(key).second) error_at_path(r, field.substr(dot + 1), e.message());
+      done = true;
+    }
+    if (!done) error_at_path(vehicle, field, e.message());  // options.gravity, or a name no key gave
+  }
 }
 
 /// Where a scope's points go: names get `prefix`, x is shifted by `x`, roles map to body names.
@@ -216,8 +243,8 @@ struct Placement {
   std::map<std::string, std::string> body_of_role;
 };
 
-void place(const Points& points, const std::vector<v::ElementParams>& elements, const Placement& at,
-           v::VehicleParams& out) {
+void place(const Points& points, const std::vector<ReadElement>& elements, const Placement& at,
+           v::VehicleParams& out, Origins& origins) {
   auto marker = [&](const std::string& point, std::string_view side) {
     return at.prefix + point + (points.at(point).mirrored() ? std::string(side) : "");
   };
@@ -232,13 +259,14 @@ void place(const Points& points, const std::vector<v::ElementParams>& elements, 
     out.markers.push_back({marker(name, "_l"), body->second, pos});
     out.markers.push_back({marker(name, "_r"), body->second, {pos.x(), -pos.y(), pos.z()}});
   }
-  for (const v::ElementParams& e : elements) {
+  for (const auto& [e, from] : elements) {
     const bool mirrored = points.at(e.marker_i).mirrored() || points.at(e.marker_j).mirrored();
     for (std::string_view side : mirrored ? std::vector<std::string_view>{"_l", "_r"} : std::vector<std::string_view>{""}) {
       v::ElementParams placed = e;
       placed.name = at.prefix + e.name + std::string(side);
       placed.marker_i = marker(e.marker_i, side);
       placed.marker_j = marker(e.marker_j, side);
+      origins.elements.insert_or_assign(placed.name, from);  // the later of two equal names is the one reported
       out.elements.push_back(std::move(placed));
     }
   }
@@ -333,15 +361,16 @@ void read_options(Reader r, v::ModelOptions& o) {
   r.optional("roll_in_rolling_radius", o.roll_in_rolling_radius);
   r.choice("wheelsets", o.fixed_wheelsets, std::array{Choice<bool>{"free", false}, Choice<bool>{"fixed", true}});
   r.optional("gauge_tables", o.gauge_tables);
-  r.optional("gravity", o.gravity, Kind::acceleration, Check::positive());
+  r.optional("gravity", o.gravity, Kind::acceleration);
 }
 
 /// The bogie template: frame and wheelsets placed at each centre, its points and elements per bogie.
-void read_bogies(Reader b, const std::optional<DamperParams>& yaw_default, v::VehicleParams& out) {
+void read_bogies(Reader b, const std::optional<DamperParams>& yaw_default, v::VehicleParams& out, Origins& origins) {
   std::vector<double> centres;
   b.optional("centres", centres, Kind::length);
   if (centres.empty()) b.error("centres", "expected the bogie centres' x, e.g. [8.75 m, -8.75 m] (bogie 1 leads)");
-  const v::BodyParams frame = read_body(b.child("frame"), v::BodyKind::rigid);
+  Reader frame_reader = b.child("frame");
+  const v::BodyParams frame = read_body(frame_reader, v::BodyKind::rigid);
   Reader w = b.child("wheelsets");
   std::vector<double> offsets;
   w.optional("positions", offsets, Kind::length);
@@ -351,7 +380,7 @@ void read_bogies(Reader b, const std::optional<DamperParams>& yaw_default, v::Ve
   std::vector<std::string> roles{"carbody", "frame", std::string(v::kTrackBody)};
   for (std::size_t k = 0; k < offsets.size(); ++k) roles.push_back("wheelset" + std::to_string(k + 1));
   const Points points = read_points(b.sequence("points"), roles);
-  const std::vector<v::ElementParams> elements = read_elements(b.sequence("elements"), points, yaw_default);
+  const std::vector<ReadElement> elements = read_elements(b.sequence("elements"), points, yaw_default);
 
   std::size_t wheelset_number = 0;
   for (std::size_t i = 0; i < centres.size(); ++i) {
@@ -360,15 +389,17 @@ void read_bogies(Reader b, const std::optional<DamperParams>& yaw_default, v::Ve
     f.name = "bogie" + std::to_string(i + 1);
     f.position.x() = centres[i];
     at.body_of_role["frame"] = f.name;
+    origins.bodies.insert_or_assign(f.name, frame_reader);
     out.bodies.push_back(f);
     for (std::size_t k = 0; k < offsets.size(); ++k) {
       v::BodyParams ws = wheelset;
       ws.name = "ws" + std::to_string(++wheelset_number);
       ws.position.x() = centres[i] + offsets[k];
       at.body_of_role["wheelset" + std::to_string(k + 1)] = ws.name;
+      origins.bodies.insert_or_assign(ws.name, w);
       out.bodies.push_back(ws);
     }
-    place(points, elements, at, out);
+    place(points, elements, at, out, origins);
   }
 }
 
@@ -381,10 +412,13 @@ void read_vehicle(Reader& reader, v::VehicleParams& params) {
   reader.optional("name", params.name);
   const std::optional<DamperParams> yaw_default = read_yaw_damper_variants(reader, params);
 
-  v::BodyParams carbody = read_body(reader.child("carbody"), v::BodyKind::rigid);
+  Origins origins;
+  Reader carbody_reader = reader.child("carbody");
+  v::BodyParams carbody = read_body(carbody_reader, v::BodyKind::rigid);
   carbody.name = "carbody";
+  origins.bodies.insert_or_assign(carbody.name, carbody_reader);
   params.bodies.push_back(carbody);
-  if (reader.has("bogie")) read_bogies(reader.child("bogie"), yaw_default, params);
+  if (reader.has("bogie")) read_bogies(reader.child("bogie"), yaw_default, params, origins);
 
   // Car-level points and elements: x from the carbody CG, bodies by name.
   std::vector<std::string> names{std::string(v::kTrackBody)};
@@ -395,11 +429,12 @@ void read_vehicle(Reader& reader, v::VehicleParams& params) {
   }
   at.body_of_role[v::kTrackBody] = v::kTrackBody;
   const Points points = read_points(reader.sequence("points"), names);
-  place(points, read_elements(reader.sequence("elements"), points, yaw_default), at, params);
+  place(points, read_elements(reader.sequence("elements"), points, yaw_default), at, params, origins);
 
   read_options(reader.child("options"), params.options);
   read_wheel_rail(reader.child("wheel_rail"), params.wheel_rail);
   params.wheel_rail.search.roll_in_rolling_radius = params.options.roll_in_rolling_radius;
+  report_vehicle_errors(reader, origins, v::check_vehicle(params));  // the model's rules, at their keys
 }
 
 v::VehicleParams load_vehicle_file(const std::filesystem::path& file, std::vector<Override> overrides) {

@@ -28,20 +28,20 @@ VehicleParams base() { return restrained_wheelset(cone_wheel_rail(0.05), 1e6, 1e
 TEST(BadInput, MarkerOnUnknownBody) {
   VehicleParams p = base();
   p.markers.push_back({"stray", "bogie9", {0, 0, 0}});
-  expect_error(p, "marker 'stray': unknown body 'bogie9'");
+  expect_error(p, "markers.stray.body: unknown body 'bogie9'");
 }
 
 TEST(BadInput, ElementFromABodyToItself) {
   VehicleParams p = base();
   p.markers.push_back({"ws_other", "ws", {0, 0.5, 0.43}});
   p.elements.push_back(spring("loop", "ws_centre", "ws_other", {1, 1, 1}));
-  expect_error(p, "force element 'loop' connects body 'ws' to itself");
+  expect_error(p, "elements.loop.to: element 'loop' connects body 'ws' to itself");
 }
 
 TEST(BadInput, MissingMass) {
   VehicleParams p = base();
   p.bodies[0].mass = 0.0;
-  expect_error(p, "body 'ws': mass: expected > 0 kg, got 0");
+  expect_error(p, "bodies.ws.mass: expected a mass > 0 kg, got 0 kg");
 }
 
 TEST(BadInput, AtRestWithoutFixedWheelsets) {

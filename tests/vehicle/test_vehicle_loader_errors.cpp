@@ -2,6 +2,7 @@
 // key (for a missing key, the line of the mapping that lacks it).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -70,13 +71,29 @@ TEST(VehicleLoaderErrors, MarkerOnAnUnknownBody) {
 TEST(VehicleLoaderErrors, ForceElementFromABodyToItself) {
   std::vector<std::string> l = kBase;
   l[9] = "    - {name: upper, body: frame, position: [0 m, 1.2 m, 1.0 m]}";
-  expect_error_at(errors(text(l)), 13, "bogie.elements[0].to: element 'secondary' connects body 'frame' to itself");
+  // The model's rule (vehicle/vehicle_check.hpp), for the element as placed in bogie 1, once at its key.
+  const auto found = errors(text(l));
+  expect_error_at(found, 13, "bogie.elements[0].to: element 'bogie1_secondary_l' connects body 'bogie1' to itself");
+  EXPECT_EQ(std::count_if(found.begin(), found.end(), [](const input::Diagnostic& d) { return d.where.line == 13; }), 1);
 }
 
 TEST(VehicleLoaderErrors, MissingMass) {
   std::vector<std::string> l = kBase;
   l.erase(l.begin() + 1);  // the carbody mapping now starts at `inertia:` on line 2
   expect_error_at(errors(text(l)), 2, "carbody.mass: missing key");
+}
+
+// A mass or an inertia is checked by the model's rule (vehicle/vehicle_check.hpp),
+// reported at the key of the mapping that gave the body: the bogie template's frame
+// once for both bogies, the wheelsets' inertia with its entry.
+TEST(VehicleLoaderErrors, NonPositiveMassOrInertiaIsTheModelsRuleAtItsKey) {
+  std::vector<std::string> l = kBase;
+  l[6] = "  frame: {mass: -2000 kg, inertia: [1e3 kg*m^2, 1e3 kg*m^2, 1e3 kg*m^2], height: 0.5 m}";
+  l[7] = "  wheelsets: {positions: [1.25 m, -1.25 m], mass: 1800 kg, inertia: [900 kg*m^2, 0 kg*m^2, 900 kg*m^2]}";
+  const auto found = errors(text(l));
+  expect_error_at(found, 7, "bogie.frame.mass: expected a mass > 0 kg, got -2000 kg");
+  expect_error_at(found, 8, "bogie.wheelsets.inertia: expected an inertia > 0 kg*m^2, got 0 kg*m^2 (entry 1)");
+  EXPECT_EQ(found.size(), 2u);
 }
 
 TEST(VehicleLoaderErrors, UnknownDamperType) {
