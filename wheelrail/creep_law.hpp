@@ -42,6 +42,10 @@ class CreepLaw {
 struct LinearKalkerParams {
   static constexpr std::string_view type = "linear_kalker";
   ElasticMaterial material;
+  /// Factor on Kalker's linear coefficients c11, c22, c23, c33 [-] > 0: the creep
+  /// reduction a study fits to measurements (1: Kalker's theory for clean dry
+  /// surfaces; often 0.5-0.8 on rails in service).
+  double kalker_scale = 1.0;
 };
 
 /// Kalker's forces saturated on their resultant by Shen, Hedrick & Elkins
@@ -51,6 +55,11 @@ struct ShenHedrickElkinsParams {
   static constexpr std::string_view type = "shen_hedrick_elkins";
   ElasticMaterial material;
   double friction = 0.3;  ///< μ [-] > 0
+  /// Factor on Kalker's linear coefficients c11, c22, c23, c33 [-] > 0: the creep
+  /// reduction a study fits to measurements (1: Kalker's theory for clean dry
+  /// surfaces; often 0.5-0.8 on rails in service).
+  double kalker_scale = 1.0;
+
 };
 
 /// Polach (VSD 33 suppl., 1999; Wear 258, 2005), with friction falling with
@@ -59,6 +68,9 @@ struct ShenHedrickElkinsParams {
 struct PolachParams {
   static constexpr std::string_view type = "polach";
   ElasticMaterial material;
+  /// Factor on the Kalker coefficients Polach's stiffness ε and spin term are built on
+  /// [-] > 0 (k_a, k_s reduce the adhesion and slip areas on top of it).
+  double kalker_scale = 1.0;
   double k_a = 1.0;        ///< reduction in the area of adhesion [-] (0, 1]
   double k_s = 1.0;        ///< reduction in the area of slip [-] (0, 1]
   double mu0 = 0.3;        ///< friction at zero slip velocity [-] > 0

@@ -9,14 +9,23 @@
 namespace raildyn::wheelrail {
 namespace {
 
-// Kalker's linear forces for one material: the table at its ν and its G, set up once.
+// Kalker's linear forces for one material: the table at its ν and its G, set up once,
+// every coefficient times the law's kalker_scale.
 class KalkerLinear {
  public:
-  explicit KalkerLinear(const ElasticMaterial& m) : table_(m.poisson_ratio), shear_modulus_(m.shear_modulus()) {}
-  KalkerCoefficients coefficients(double a_over_b) const { return table_.at(a_over_b); }
+  KalkerLinear(const ElasticMaterial& m, double scale)
+      : table_(m.poisson_ratio), shear_modulus_(m.shear_modulus()), scale_(scale) {}
+  KalkerCoefficients coefficients(double a_over_b) const {
+    KalkerCoefficients c = table_.at(a_over_b);
+    c.c11 *= scale_;
+    c.c22 *= scale_;
+    c.c23 *= scale_;
+    c.c33 *= scale_;
+    return c;
+  }
   double shear_modulus() const { return shear_modulus_; }  ///< G [Pa]
   CreepForce operator()(const CreepInput& in) const {
-    const KalkerCoefficients c = table_.at(in.a / in.b);
+    const KalkerCoefficients c = coefficients(in.a / in.b);
     const double g = shear_modulus_, ab = in.a * in.b, sab = std::sqrt(ab);
     return {-g * ab * c.c11 * in.longitudinal,
             -g * ab * c.c22 * in.lateral - g * ab * sab * c.c23 * in.spin,
@@ -26,11 +35,12 @@ class KalkerLinear {
  private:
   KalkerTable table_;
   double shear_modulus_;
+  double scale_;
 };
 
 class LinearKalker final : public CreepLaw {
  public:
-  explicit LinearKalker(const LinearKalkerParams& p) : kalker_(p.material) {}
+  explicit LinearKalker(const LinearKalkerParams& p) : kalker_(p.material, p.kalker_scale) {}
   CreepForce evaluate(const CreepInput& in) const override { return kalker_(in); }
   std::string_view type() const override { return LinearKalkerParams::type; }
 
@@ -40,7 +50,7 @@ class LinearKalker final : public CreepLaw {
 
 class ShenHedrickElkins final : public CreepLaw {
  public:
-  explicit ShenHedrickElkins(const ShenHedrickElkinsParams& p) : p_(p), kalker_(p.material) {}
+  explicit ShenHedrickElkins(const ShenHedrickElkinsParams& p) : p_(p), kalker_(p.material, p.kalker_scale) {}
   CreepForce evaluate(const CreepInput& in) const override {
     CreepForce f = kalker_(in);
     const double limit = p_.friction * in.normal_load;
@@ -62,7 +72,7 @@ class ShenHedrickElkins final : public CreepLaw {
 
 class Polach final : public CreepLaw {
  public:
-  explicit Polach(const PolachParams& p) : p_(p), kalker_(p.material) {}
+  explicit Polach(const PolachParams& p) : p_(p), kalker_(p.material, p.kalker_scale) {}
   CreepForce evaluate(const CreepInput& in) const override {
     const double sx = in.longitudinal, sy = in.lateral, psi = in.spin, a = in.a, b = in.b;
     const double q = in.normal_load;
@@ -140,6 +150,8 @@ PolachParams PolachParams::wet() {
 }
 
 std::unique_ptr<CreepLaw> make_creep_law(const CreepLawParams& params) {
+  const double scale = std::visit([](const auto& law) { return law.kalker_scale; }, params);
+  check(scale > 0.0 && std::isfinite(scale), "creep_law.kalker_scale", "> 0", scale);
   if (const auto* p = std::get_if<LinearKalkerParams>(&params)) {
     check_material(p->material);
     return std::make_unique<LinearKalker>(*p);

@@ -308,6 +308,8 @@ void read_creep_law(Reader r, wr::CreepLawParams& law, const wr::ElasticMaterial
   } catch (const std::invalid_argument& e) {
     r.fail("type", e.what());
   }
+  // > 0: the creep law's rule (wheelrail/creep_laws.cpp), reported below at this key.
+  std::visit([&](auto& l) { r.optional("kalker_scale", l.kalker_scale, Kind::dimensionless); }, law);
   if (auto* s = std::get_if<wr::ShenHedrickElkinsParams>(&law)) {
     r.optional("friction", s->friction, Kind::dimensionless, Check::positive());
     s->material = material;
@@ -329,6 +331,12 @@ void read_creep_law(Reader r, wr::CreepLawParams& law, const wr::ElasticMaterial
     p->material = material;
   } else {
     std::get<wr::LinearKalkerParams>(law).material = material;
+  }
+  try {
+    (void)wr::make_creep_law(law);  // the law states its rules
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    r.error(what.starts_with("creep_law.kalker_scale") ? "kalker_scale" : "type", what);
   }
 }
 

@@ -251,6 +251,35 @@ TEST(Eigen, CriticalSpeedOfTheRestrainedWheelsetIsTheQuarticRoot) {
   EXPECT_NEAR(hunting.frequency, f_hunting, 1e-4 * f_hunting);
 }
 
+// The creep factor `kalker_scale` scales Kalker's coefficients: the restrained
+// wheelset's critical speed is the quartic's with f11, f22 times the same factor
+// (Wickens' quartic as above, an independent computation of the same quantity).
+TEST(Eigen, CriticalSpeedFollowsTheKalkerScale) {
+  const double ky = 1e6, kpsi = 2e6, scale = 1.5;
+  vehicle::VehicleParams p = vehicle::testing::restrained_wheelset(vehicle::testing::cone_wheel_rail(0.05), ky, kpsi,
+                                                                   vehicle::testing::reduced_options());
+  std::visit([&](auto& law) { law.kalker_scale = scale; }, p.wheel_rail.creep_law);
+  Quartic q = quartic_of(vehicle::VehicleModel(p), ky, kpsi);
+  q.f11 *= scale;
+  q.f22 *= scale;
+  double lo = 5.0, hi = 1500.0;
+  ASSERT_GT(q.hurwitz(lo), 0.0);
+  ASSERT_LT(q.hurwitz(hi), 0.0);
+  for (int i = 0; i < 80; ++i) (q.hurwitz(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+  const double vc = 0.5 * (lo + hi);
+  CriticalSpeedSettings s;
+  s.speed_min = 5.0;
+  s.speed_max = 1500.0;
+  s.scan_step = 50.0;
+  s.tolerance = 1e-3;
+  const CriticalSpeedResult r = critical_speed(p, {}, s, test_stores);
+  ASSERT_TRUE(r.speed.has_value());
+  std::printf("restrained wheelset, kalker_scale %.1f: V_c %.4f m/s (quartic %.4f)\n", scale, *r.speed, vc);
+  EXPECT_NEAR(*r.speed, vc, 1e-3);
+  // and it moved: the unscaled wheelset's V_c is 116.689 m/s (test above)
+  EXPECT_GT(std::abs(vc - 116.689), 1.0);
+}
+
 namespace {
 
 /// A shipped vehicle file, at rest with the wheelsets fixed, without dashpots,

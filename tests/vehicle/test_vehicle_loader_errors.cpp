@@ -96,6 +96,16 @@ TEST(VehicleLoaderErrors, NonPositiveMassOrInertiaIsTheModelsRuleAtItsKey) {
   EXPECT_EQ(found.size(), 2u);
 }
 
+// The creep factor is the creep law's rule, reported at its key.
+TEST(VehicleLoaderErrors, KalkerScaleMustBePositive) {
+  std::vector<std::string> l = kBase;
+  l.push_back("wheel_rail:");                                                                    // line 14
+  l.push_back("  creep_law: {type: shen_hedrick_elkins, friction: 0.3, kalker_scale: 0}");       // line 15
+  expect_error_at(errors(text(l)), 15, "wheel_rail.creep_law.kalker_scale: creep_law.kalker_scale: expected > 0, got 0");
+  l.back() = "  creep_law: {type: polach, preset: wet, kalker_scale: 0.7}";
+  EXPECT_TRUE(errors(text(l)).empty());
+}
+
 TEST(VehicleLoaderErrors, UnknownDamperType) {
   std::vector<std::string> l = kBase;
   l.push_back("    - {name: yd, type: line_damper, from: lower, to: upper, damper: {type: magic}}");  // line 14
