@@ -203,7 +203,24 @@ struct Quartic {
     const auto a = at(V);
     return a[1] * a[2] * a[3] - a[0] * a[3] * a[3] - a[1] * a[1] * a[4];
   }
+  /// The speed in [lo, hi] where the Hurwitz determinant changes sign, by bisection (it must).
+  double critical_speed(double lo, double hi) const {
+    EXPECT_GT(hurwitz(lo), 0.0);
+    EXPECT_LT(hurwitz(hi), 0.0);
+    for (int i = 0; i < 80; ++i) (hurwitz(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+    return 0.5 * (lo + hi);
+  }
 };
+
+/// A scan from 5 m/s to `speed_max` in `step`, bisected to 1 mm/s [m/s].
+CriticalSpeedSettings fine_scan(double speed_max, double step) {
+  CriticalSpeedSettings s;
+  s.speed_min = 5.0;
+  s.speed_max = speed_max;
+  s.scan_step = step;
+  s.tolerance = 1e-3;
+  return s;
+}
 
 Quartic quartic_of(const vehicle::VehicleModel& model, double ky, double kpsi) {
   const wheelrail::ContactTable& t = model.contact_tables().nominal_table();
@@ -228,20 +245,11 @@ TEST(Eigen, CriticalSpeedOfTheRestrainedWheelsetIsTheQuarticRoot) {
   const vehicle::VehicleParams p = vehicle::testing::restrained_wheelset(vehicle::testing::cone_wheel_rail(0.05), ky,
                                                                          kpsi, vehicle::testing::reduced_options());
   const Quartic q = quartic_of(vehicle::VehicleModel(p), ky, kpsi);
-  double lo = 5.0, hi = 400.0;
-  ASSERT_GT(q.hurwitz(lo), 0.0);
-  ASSERT_LT(q.hurwitz(hi), 0.0);
-  for (int i = 0; i < 80; ++i) (q.hurwitz(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
-  const double vc = 0.5 * (lo + hi);
+  const double vc = q.critical_speed(5.0, 400.0);
   const auto a = q.at(vc);
   const double f_hunting = std::sqrt(a[3] / a[1]) / (2 * M_PI);
 
-  CriticalSpeedSettings s;
-  s.speed_min = 5.0;
-  s.speed_max = 400.0;
-  s.scan_step = 25.0;
-  s.tolerance = 1e-3;
-  const CriticalSpeedResult r = critical_speed(p, {}, s, test_stores);
+  const CriticalSpeedResult r = critical_speed(p, {}, fine_scan(400.0, 25.0), test_stores);
   ASSERT_TRUE(r.speed.has_value());
   ASSERT_TRUE(r.at_unstable.has_value());
   const Mode& hunting = r.at_unstable->modal.modes[r.at_unstable->modal.least_stable];
@@ -262,17 +270,8 @@ TEST(Eigen, CriticalSpeedFollowsTheKalkerScale) {
   Quartic q = quartic_of(vehicle::VehicleModel(p), ky, kpsi);
   q.f11 *= scale;
   q.f22 *= scale;
-  double lo = 5.0, hi = 1500.0;
-  ASSERT_GT(q.hurwitz(lo), 0.0);
-  ASSERT_LT(q.hurwitz(hi), 0.0);
-  for (int i = 0; i < 80; ++i) (q.hurwitz(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
-  const double vc = 0.5 * (lo + hi);
-  CriticalSpeedSettings s;
-  s.speed_min = 5.0;
-  s.speed_max = 1500.0;
-  s.scan_step = 50.0;
-  s.tolerance = 1e-3;
-  const CriticalSpeedResult r = critical_speed(p, {}, s, test_stores);
+  const double vc = q.critical_speed(5.0, 1500.0);
+  const CriticalSpeedResult r = critical_speed(p, {}, fine_scan(1500.0, 50.0), test_stores);
   ASSERT_TRUE(r.speed.has_value());
   std::printf("restrained wheelset, kalker_scale %.1f: V_c %.4f m/s (quartic %.4f)\n", scale, *r.speed, vc);
   EXPECT_NEAR(*r.speed, vc, 1e-3);

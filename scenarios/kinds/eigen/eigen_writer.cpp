@@ -1,5 +1,9 @@
 #include "scenarios/kinds/eigen/eigen_writer.hpp"
 
+#include <string>
+#include <type_traits>
+#include <vector>
+
 #include <fmt/format.h>
 
 namespace raildyn::eigen {
@@ -43,44 +47,37 @@ void write_speed(io::ResultFile& f, const std::string& g, const SpeedAnalysis& a
   f.set_attribute(g, "iterations", static_cast<double>(a.iterations), "1");
   f.set_attribute(g, "converged", a.converged ? "true" : "false");
   write_modes(f, g, a.modal);
-  std::vector<std::string> element;
-  std::vector<double> amplitude, frequency, kd, cd, periods, ks, c;
-  for (const EquivalentDamper& e : a.equivalents) {
-    element.push_back(e.element);
-    amplitude.push_back(e.amplitude);
-    frequency.push_back(e.frequency);
-    kd.push_back(e.dynamic_stiffness);
-    cd.push_back(e.dynamic_damping);
-    periods.push_back(e.cycles);
-    ks.push_back(e.series_stiffness);
-    c.push_back(e.damping);
-  }
-  f.write_strings(g + "/equivalents/element", element);
-  f.write_dataset(g + "/equivalents/amplitude", amplitude, "m");
-  f.write_dataset(g + "/equivalents/frequency", frequency, "Hz");
-  f.write_dataset(g + "/equivalents/periods", periods, "1");
-  f.write_dataset(g + "/equivalents/dynamic_stiffness", kd, "N/m");
-  f.write_dataset(g + "/equivalents/dynamic_damping", cd, "N*s/m");
-  f.write_dataset(g + "/equivalents/series_stiffness", ks, "N/m");
-  f.write_dataset(g + "/equivalents/damping", c, "N*s/m");
-  std::vector<std::string> own_name;
-  std::vector<double> own_index, own_frequency, own_damping_ratio, own_real, own_imag, own_fit;
-  for (const OwnFrequencyMode& o : a.own_frequency) {
-    own_index.push_back(static_cast<double>(o.index));
-    own_name.push_back(o.mode.name);
-    own_frequency.push_back(o.mode.frequency);
-    own_damping_ratio.push_back(o.mode.damping_ratio);
-    own_real.push_back(o.mode.eigenvalue.real());
-    own_imag.push_back(o.mode.eigenvalue.imag());
-    own_fit.push_back(o.fit_frequency);
-  }
-  f.write_strings(g + "/own_frequency/mode", own_name);
-  f.write_dataset(g + "/own_frequency/index", own_index, "1");
-  f.write_dataset(g + "/own_frequency/frequency", own_frequency, "Hz");
-  f.write_dataset(g + "/own_frequency/damping_ratio", own_damping_ratio, "1");
-  f.write_dataset(g + "/own_frequency/real_part", own_real, "1/s");
-  f.write_dataset(g + "/own_frequency/imag_part", own_imag, "1/s");
-  f.write_dataset(g + "/own_frequency/fit_frequency", own_fit, "Hz");
+  // One column of a table of rows: `field` of each row.
+  const auto column = [](const auto& rows, auto field) {
+    std::vector<std::decay_t<decltype(field(rows.front()))>> out;
+    for (const auto& r : rows) out.push_back(field(r));
+    return out;
+  };
+  const std::string e = g + "/equivalents/";
+  const auto& eq = a.equivalents;
+  f.write_strings(e + "element", column(eq, [](const EquivalentDamper& d) { return d.element; }));
+  f.write_dataset(e + "amplitude", column(eq, [](const EquivalentDamper& d) { return d.amplitude; }), "m");
+  f.write_dataset(e + "frequency", column(eq, [](const EquivalentDamper& d) { return d.frequency; }), "Hz");
+  f.write_dataset(e + "periods", column(eq, [](const EquivalentDamper& d) { return static_cast<double>(d.cycles); }), "1");
+  f.write_dataset(e + "dynamic_stiffness", column(eq, [](const EquivalentDamper& d) { return d.dynamic_stiffness; }),
+                  "N/m");
+  f.write_dataset(e + "dynamic_damping", column(eq, [](const EquivalentDamper& d) { return d.dynamic_damping; }),
+                  "N*s/m");
+  f.write_dataset(e + "series_stiffness", column(eq, [](const EquivalentDamper& d) { return d.series_stiffness; }),
+                  "N/m");
+  f.write_dataset(e + "damping", column(eq, [](const EquivalentDamper& d) { return d.damping; }), "N*s/m");
+  const std::string o = g + "/own_frequency/";
+  const auto& own = a.own_frequency;
+  f.write_strings(o + "mode", column(own, [](const OwnFrequencyMode& m) { return m.mode.name; }));
+  f.write_dataset(o + "index", column(own, [](const OwnFrequencyMode& m) { return static_cast<double>(m.index); }), "1");
+  f.write_dataset(o + "frequency", column(own, [](const OwnFrequencyMode& m) { return m.mode.frequency; }), "Hz");
+  f.write_dataset(o + "damping_ratio", column(own, [](const OwnFrequencyMode& m) { return m.mode.damping_ratio; }),
+                  "1");
+  f.write_dataset(o + "real_part", column(own, [](const OwnFrequencyMode& m) { return m.mode.eigenvalue.real(); }),
+                  "1/s");
+  f.write_dataset(o + "imag_part", column(own, [](const OwnFrequencyMode& m) { return m.mode.eigenvalue.imag(); }),
+                  "1/s");
+  f.write_dataset(o + "fit_frequency", column(own, [](const OwnFrequencyMode& m) { return m.fit_frequency; }), "Hz");
   f.set_attribute(g, "stable", a.stable() ? "true" : "false");
 }
 
