@@ -19,19 +19,28 @@ def speed_groups(vehicle):
     return [vehicle["speeds"][k] for k in sorted(vehicle["speeds"].keys())]
 
 
-def modes_by_name(groups):
-    """{mode name: (speeds [km/h], damping ratios [-], real parts, imaginary parts)} over the speed list."""
-    out = {}
+def modes_by_track(groups):
+    """{label: (speeds [km/h], damping ratios [-], real parts, imaginary parts)} over the speed list, each
+    mode followed by its shape (the `track` dataset: eigenvector correlation), labelled by its name at the
+    first speed it appears; files without `track` fall back to the mode names."""
+    tracks = {}
     for g in groups:
         v = float(g.attrs["speed"]) * 3.6
         names = [text(n) for n in g["mode"][()]]
-        for name, zeta, re, im, f in zip(names, g["damping_ratio"][()], g["real_part"][()], g["imag_part"][()],
-                                         g["frequency"][()]):
+        ids = g["track"][()] if "track" in g else [None] * len(names)
+        for name, tid, zeta, re, im, f in zip(names, ids, g["damping_ratio"][()], g["real_part"][()],
+                                              g["imag_part"][()], g["frequency"][()]):
             if f <= 0.0 or f > MAX_FREQUENCY:
                 continue
-            entry = out.setdefault(name, ([], [], [], []))
+            key = name if tid is None else int(tid)
+            label, entry = tracks.setdefault(key, (name, ([], [], [], [])))
             for lst, val in zip(entry, (v, zeta, re, im)):
                 lst.append(val)
+    out = {}
+    for key, (label, entry) in tracks.items():
+        while label in out:
+            label += "'"
+        out[label] = entry
     return out
 
 
@@ -39,7 +48,7 @@ def plot_vehicle(name, vehicle, linearization, out_dir, written):
     groups = speed_groups(vehicle)
     critical = vehicle["critical_speed"] if "critical_speed" in vehicle else None
     if groups:
-        modes = modes_by_name(groups)
+        modes = modes_by_track(groups)
         fig, axes = plt.subplots(1, 2, figsize=(12, 5.5))
         for i, (mode, (v, zeta, re, im)) in enumerate(sorted(modes.items())):
             color = f"C{i % 10}"
@@ -48,7 +57,7 @@ def plot_vehicle(name, vehicle, linearization, out_dir, written):
         axes[0].axhline(0.0, color="k", lw=0.8)
         axes[0].set_xlabel("speed [km/h]")
         axes[0].set_ylabel("damping ratio ζ [%]")
-        axes[0].set_title("damping ratio vs speed (modes by dominant DOF)")
+        axes[0].set_title("damping ratio vs speed (each mode followed by its shape)")
         axes[0].legend(fontsize=6, ncol=2)
         axes[1].axvline(0.0, color="k", lw=0.8)
         axes[1].set_xlabel("Re λ [1/s]")

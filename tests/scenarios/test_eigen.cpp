@@ -17,6 +17,7 @@
 #include "scenarios/input/vehicle_loader.hpp"
 #include "scenarios/kinds/eigen/critical_speed.hpp"
 #include "scenarios/kinds/eigen/eigen_report.hpp"
+#include "scenarios/kinds/eigen/mode_tracking.hpp"
 #include "scenarios/kinds/eigen/linearization.hpp"
 #include "scenarios/registry/scenario_file.hpp"
 #include "vehicle/equilibrium.hpp"
@@ -408,4 +409,29 @@ TEST(Eigen, ReportShowsEveryUnstableModeWhateverItsFrequency) {
   EXPECT_EQ(report.find("bogie1/x"), std::string::npos) << report;  // stable, above 30 Hz
   EXPECT_EQ(report.find("ws2/y "), std::string::npos) << report;    // stable, real
   EXPECT_NE(report.find("(2 stable modes, real or above 30 Hz, are in the file only)"), std::string::npos) << report;
+}
+
+// Modes are followed over a speed list by their shapes, not their names: two modes
+// whose dominant DOFs swap keep their tracks; a real mode has none; a shape like
+// none before starts a new track (scenarios/kinds/eigen/mode_tracking.hpp).
+TEST(Eigen, ModesAreFollowedByTheirShapes) {
+  auto shaped = [](double frequency, const std::string& name, std::complex<double> a, std::complex<double> b) {
+    Mode m = mode_at(frequency, -1.0, name);
+    m.shape = Eigen::VectorXcd(3);
+    m.shape << a, b, 0.0;
+    return m;
+  };
+  int next = 0;
+  const std::vector<Mode> first{shaped(1.0, "carbody/y", 1.0, 0.2), shaped(1.2, "carbody/yaw", 0.1, 1.0),
+                                mode_at(0.0, -3.0, "ws1/y")};
+  const std::vector<int> t1 = follow_modes({}, {}, first, next);
+  EXPECT_EQ(t1, (std::vector<int>{0, 1, -1}));
+  // At the next speed the frequencies cross and the names swap; the shapes (up to a complex factor) stay.
+  std::vector<Mode> second{shaped(1.1, "carbody/y", std::complex<double>(0.0, 0.1), std::complex<double>(0.0, 1.0)),
+                           shaped(1.15, "carbody/yaw", -1.0, -0.25), shaped(5.0, "bogie1/z", 0.0, 0.0)};
+  second[2].shape << 0.0, 0.0, 1.0;
+  const std::vector<int> t2 = follow_modes(first, t1, second, next);
+  EXPECT_EQ(t2, (std::vector<int>{1, 0, 2}));
+  EXPECT_EQ(next, 3);
+  EXPECT_NEAR(shape_correlation(first[0].shape, second[1].shape), 1.0, 0.01);  // 0.998
 }

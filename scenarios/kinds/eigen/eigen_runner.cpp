@@ -1,5 +1,6 @@
 #include "scenarios/kinds/eigen/eigen_runner.hpp"
 
+#include "scenarios/kinds/eigen/mode_tracking.hpp"
 #include "vehicle/vehicle_model.hpp"
 
 #include <exception>
@@ -14,6 +15,7 @@ EigenResult run_eigen(const EigenScenario& scenario, const LinearStores& stores,
     VehicleResult r;
     r.name = v.name;
     double speed = 0.0;
+    int next_track = 0;
     try {
       const vehicle::VehicleModel model(small_signal_params(v.params), {}, stores.tables);
       for (std::size_t i = 0; i < model.num_q(); ++i) r.coordinates.push_back(model.state_name(i));
@@ -21,6 +23,10 @@ EigenResult run_eigen(const EigenScenario& scenario, const LinearStores& stores,
         speed = s;
         if (progress) progress(v.name, fmt::format("{:.1f} km/h", s * 3.6));
         r.speeds.push_back(analyse_speed(v.params, s, scenario.linearization, stores));
+        const std::size_t k = r.speeds.size() - 1;
+        r.mode_tracks.push_back(follow_modes(k == 0 ? std::vector<Mode>{} : r.speeds[k - 1].modal.modes,
+                                             k == 0 ? std::vector<int>{} : r.mode_tracks[k - 1],
+                                             r.speeds[k].modal.modes, next_track));
       }
       if (scenario.critical_speed) {
         if (progress) progress(v.name, "critical speed");

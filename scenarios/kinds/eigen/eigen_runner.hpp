@@ -15,6 +15,9 @@ struct VehicleResult {
   std::string name;
   std::vector<std::string> coordinates;  ///< names of q, the entries of each mode shape
   std::vector<SpeedAnalysis> speeds;     ///< in scenario order (up to a failure)
+  /// Per speed, per mode of its `modal`: the mode's track over the speed list (the
+  /// same mode followed by its shape, mode_tracking.hpp), -1 for a real mode.
+  std::vector<std::vector<int>> mode_tracks;
   std::optional<CriticalSpeedResult> critical;
 };
 

@@ -115,8 +115,14 @@ void write_eigen_results(io::ResultFile& file, const EigenResult& result) {
   for (const VehicleResult& v : result.vehicles) {
     const std::string g = "vehicles/" + v.name;
     file.write_strings(g + "/coordinates", v.coordinates);
-    for (std::size_t k = 0; k < v.speeds.size(); ++k)
-      write_speed(file, fmt::format("{}/speeds/{:03d}", g, k), v.speeds[k]);
+    for (std::size_t k = 0; k < v.speeds.size(); ++k) {
+      const std::string s = fmt::format("{}/speeds/{:03d}", g, k);
+      write_speed(file, s, v.speeds[k]);
+      if (k < v.mode_tracks.size()) {
+        std::vector<double> track(v.mode_tracks[k].begin(), v.mode_tracks[k].end());
+        file.write_dataset(s + "/track", track, "1");
+      }
+    }
     if (v.critical) write_critical(file, g + "/critical_speed", *v.critical);
   }
 }

@@ -5,7 +5,8 @@
 //       equivalent_frequency [Hz], iterations, converged, hunting_mode,
 //       hunting_frequency [Hz] (ModalAnalysis::hunting), conservation_residual;
 //       real_part, imag_part [1/s], frequency [Hz], damping_ratio [-], share [-],
-//       mode (names), shape_real, shape_imag [-] (mode-major, one row of
+//       mode (names), track (the same mode over the speed list by its shape, -1 real),
+//       shape_real, shape_imag [-] (mode-major, one row of
 //       coordinates per mode), structural_zeros (names),
 //       equivalents/{element, amplitude [m], frequency [Hz], dynamic_stiffness, dynamic_damping
 //       (k′, c′ of the damper as built), periods (to periodic steady state), series_stiffness,

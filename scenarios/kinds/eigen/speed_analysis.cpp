@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "scenarios/kinds/eigen/mode_tracking.hpp"
 #include "vehicle/equilibrium.hpp"
 
 namespace raildyn::eigen {
@@ -20,13 +21,6 @@ ModalAnalysis analyse_model(const vehicle::VehicleParams& params, double speed, 
   const vehicle::Operating op{0.0, 0.0, speed};
   const vehicle::EquilibriumResult eq = vehicle::static_equilibrium(model, op, model.initial_state());
   return modal_analysis(model, op, eq.y, step_scale);
-}
-
-/// |aᴴb|² / (|a|² |b|²): 1 for the same shape, 0 for orthogonal ones (the modal assurance criterion).
-double shape_correlation(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b) {
-  const double na = a.squaredNorm(), nb = b.squaredNorm();
-  if (na == 0.0 || nb == 0.0 || a.size() != b.size()) return 0.0;
-  return std::norm(a.dot(b)) / (na * nb);
 }
 
 /// The oscillatory mode of `m` whose shape is closest to `shape`.
