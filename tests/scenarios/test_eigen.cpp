@@ -258,6 +258,18 @@ TEST(Eigen, CriticalSpeedOfTheRestrainedWheelsetIsTheQuarticRoot) {
               *r.speed, vc, hunting.frequency, f_hunting, hunting.name.c_str(), r.history.size());
   EXPECT_NEAR(*r.speed, vc, 1e-3);
   EXPECT_NEAR(hunting.frequency, f_hunting, 1e-4 * f_hunting);
+  // Klingel's yardstick at V_c, f = V/(2π) √(λ/(b r0)), from the cone's own data: λ its slope
+  // 0.05, r0 0.43 m (builders.hpp); b, the contact point's lateral position, lies between the
+  // rail's centre line (half gauge 0.7175 m) and the wheel's taping line ((1.360 + 2 x 0.070)/2 =
+  // 0.750 m).
+  ASSERT_TRUE(r.klingel.has_value());
+  EXPECT_NEAR(r.klingel->conicity, 0.05, 1e-6);
+  EXPECT_NEAR(r.klingel->rolling_radius, 0.43, 1e-3);
+  EXPECT_GT(r.klingel->contact_semi_spacing, 0.7175);
+  EXPECT_LT(r.klingel->contact_semi_spacing, 0.750);
+  const double klingel = *r.speed / (2 * M_PI) * std::sqrt(0.05 / (r.klingel->contact_semi_spacing * 0.43));
+  EXPECT_NEAR(r.klingel->wheelset, klingel, 5e-3 * klingel);
+  EXPECT_FALSE(r.klingel->bogie.has_value());  // one wheelset
 }
 
 // The creep factor `kalker_scale` scales Kalker's coefficients: the restrained

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "vehicle/vehicle_model.hpp"
+
 namespace raildyn::eigen {
 
 CriticalSpeedResult critical_speed(const vehicle::VehicleParams& params, const LinearizationSettings& linearization,
@@ -42,6 +44,7 @@ CriticalSpeedResult critical_speed(const vehicle::VehicleParams& params, const L
   out.stable_bound = lo;
   out.unstable_bound = hi;
   out.speed = 0.5 * (lo + hi);
+  out.klingel = klingel_frequencies(vehicle::VehicleModel(params, {}, stores.tables), *out.speed);
   return out;
 }
 

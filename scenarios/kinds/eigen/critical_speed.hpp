@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "scenarios/kinds/eigen/eigen_settings.hpp"
+#include "scenarios/kinds/eigen/klingel.hpp"
 #include "scenarios/kinds/eigen/speed_analysis.hpp"
 
 namespace raildyn::eigen {
@@ -28,6 +29,8 @@ struct CriticalSpeedResult {
     double frequency;    ///< of that mode [Hz]
   };
   std::vector<Step> history;
+  /// Klingel's kinematic frequencies at `speed`, the yardstick of the hunting frequency.
+  std::optional<KlingelFrequencies> klingel;
 };
 
 /// Called after each speed analysed (for progress).

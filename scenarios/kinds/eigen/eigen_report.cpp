@@ -18,8 +18,17 @@ std::string describe_critical(const CriticalSpeedResult& r, const CriticalSpeedS
     return fmt::format("none up to {:.1f} km/h (every scanned speed stable)\n", s.speed_max * 3.6);
   }
   const Mode h = r.at_unstable->least_stable_mode();
-  return fmt::format("{:.2f} km/h ({:.4f} m/s, bracket {:.4f}..{:.4f} m/s), hunting {:.3f} Hz, mode {} ({:.0f} %)\n",
-                     *r.speed * 3.6, *r.speed, r.stable_bound, r.unstable_bound, h.frequency, h.name, 100 * h.share);
+  std::string klingel;
+  if (r.klingel)
+    klingel = fmt::format("; Klingel at V_c: wheelset {:.3f} Hz{} (lambda {:.4f}, r0 {:.4f} m, b {:.4f} m{})",
+                          r.klingel->wheelset,
+                          r.klingel->bogie ? fmt::format(", rigid bogie {:.3f} Hz", *r.klingel->bogie) : std::string(),
+                          r.klingel->conicity, r.klingel->rolling_radius, r.klingel->contact_semi_spacing,
+                          r.klingel->semi_wheelbase ? fmt::format(", a {:.3f} m", *r.klingel->semi_wheelbase)
+                                                    : std::string());
+  return fmt::format("{:.2f} km/h ({:.4f} m/s, bracket {:.4f}..{:.4f} m/s), hunting {:.3f} Hz, mode {} ({:.0f} %){}\n",
+                     *r.speed * 3.6, *r.speed, r.stable_bound, r.unstable_bound, h.frequency, h.name, 100 * h.share,
+                     klingel);
 }
 
 /// One line per group of equal equivalent dampers (the four yaw dampers of a car are one).
@@ -160,6 +169,14 @@ nlohmann::json eigen_json(const EigenScenario& scenario, const EigenResult& resu
       if (v.critical->speed) jc["speed"] = *v.critical->speed;
       if (v.critical->at_unstable)
         jc["hunting_mode"] = mode_json(v.critical->at_unstable->least_stable_mode());
+      if (const auto& k = v.critical->klingel) {
+        jc["klingel"] = {{"conicity", k->conicity}, {"rolling_radius", k->rolling_radius},
+                         {"contact_semi_spacing", k->contact_semi_spacing}, {"wheelset_frequency", k->wheelset}};
+        if (k->bogie) {
+          jc["klingel"]["semi_wheelbase"] = *k->semi_wheelbase;
+          jc["klingel"]["bogie_frequency"] = *k->bogie;
+        }
+      }
       jv["critical_speed"] = jc;
     }
     j["vehicles"].push_back(jv);

@@ -100,6 +100,11 @@ void write_critical(io::ResultFile& f, const std::string& g, const CriticalSpeed
   f.set_attribute(g, "hunting_frequency", h.frequency, "Hz");
   f.set_attribute(g, "hunting_mode", h.name);
   f.set_attribute(g, "hunting_damping_ratio", h.damping_ratio, "1");
+  if (r.klingel) {
+    f.set_attribute(g, "klingel_wheelset_frequency", r.klingel->wheelset, "Hz");
+    if (r.klingel->bogie) f.set_attribute(g, "klingel_bogie_frequency", *r.klingel->bogie, "Hz");
+    f.set_attribute(g, "klingel_conicity", r.klingel->conicity, "1");
+  }
   std::vector<double> sr, si;
   for (Eigen::Index i = 0; i < h.shape.size(); ++i) {
     sr.push_back(h.shape[i].real());

@@ -15,7 +15,8 @@
 //       with the equivalents refitted at their own frequency), attribute stable
 //   /vehicles/<vehicle>/critical_speed/, attributes speed, stable_bound,
 //       unstable_bound [m/s], found ("true"/"false"), hunting_frequency [Hz],
-//       hunting_mode, hunting_damping_ratio; history/{speed, max_real, frequency};
+//       hunting_mode, hunting_damping_ratio, klingel_wheelset_frequency,
+//       klingel_bogie_frequency [Hz], klingel_conicity; history/{speed, max_real, frequency};
 //       hunting_shape_real, hunting_shape_imag [-]
 
 #include "scenarios/results/result_file.hpp"
