@@ -103,6 +103,10 @@ LoadedScenario load_scenario(const std::filesystem::path& file, const std::vecto
       std::none_of(entries.begin(), entries.end(), [&](const auto& e) { return e.name == written; })) {
     std::vector<std::string> current;
     for (const std::string_view name : scenario_kind_names()) current.emplace_back(name);
+    // A track setup has `kind: track` but is the input of its own command, not a scenario.
+    if (written == "track")
+      root.fail("kind", "a track setup is read by `raildyn track FILE -o OUT.h5` (or as a scenario's `track:`), not "
+                        "as a scenario of its own; scenario kinds are " + fmt::format("{}", fmt::join(current, ", ")));
     const auto near = input::nearest_name(written, current);
     root.fail("kind", fmt::format("expected one of {}{}{}", fmt::join(current, ", "),
                                   written.empty() ? std::string() : fmt::format(", got '{}'", written),

@@ -80,6 +80,14 @@ TEST(StabilityInput, FormerKindNameComparisonLoadsWithAWarning) {
   EXPECT_NE(w.find("'comparison' is the former name of the kind 'hunting_comparison'"), std::string::npos) << w;
 }
 
+// A track setup given where a scenario is expected says which command reads it.
+TEST(StabilityInput, ATrackSetupIsNoScenarioAndSaysWhichCommandReadsIt) {
+  const std::string e = load_error("track.yaml", "kind: track\nlayout: {segments: [{type: tangent, length: 100 m}]}\n");
+  EXPECT_NE(e.find("track.yaml:1:7: kind: a track setup is read by `raildyn track FILE -o OUT.h5`"), std::string::npos)
+      << e;
+  EXPECT_EQ(e.find("layout"), std::string::npos) << e;  // nothing else reported
+}
+
 // A misspelt kind gets the nearest name as a suggestion.
 TEST(StabilityInput, UnknownKindSuggestsTheNearestName) {
   const std::string e = load_error("unknown.yaml", "kind: hunting_comparisn\n" + kVehicle);
