@@ -309,7 +309,7 @@ bool VehicleModel::evaluate(const Operating& op, std::span<const double> y, std:
     const int w = wheelset_of_body_[b];
     if (w >= 0) {
       const auto wi = static_cast<std::size_t>(w);
-      WheelsetContactSetup setup{p.mass, p.inertia, opt.gravitational_stiffness, opt.spin, opt.fixed_wheelsets};
+      WheelsetContactSetup setup{p.mass, p.inertia, opt.contact_angle_in_forces, opt.spin, opt.fixed_wheelsets};
       WheelsetResult& r = ws.wheelsets[wi];
       try {
         wheelset_contact(setup, ws.wheelset_states[wi], ws.contact_samples[wi], ws.body_wrench[b], V, spin_rate,

@@ -17,8 +17,10 @@ struct ModelOptions {
   /// On: normal and creep forces act along the tilted contact frame (contact
   /// angle δ from the tables), which gives the gravitational stiffness and the
   /// spin from δ. Off: the contact frame is untilted (δ = 0 in every force
-  /// direction and creepage projection), the linear-theory assumption.
-  bool gravitational_stiffness = true;
+  /// direction and creepage projection), the linear-theory assumption. (YAML
+  /// `contact_angle_in_forces`; formerly `gravitational_stiffness`, which named one
+  /// of its effects only.)
+  bool contact_angle_in_forces = true;
   /// On: spin creepage and Kalker's spin moment. Off: spin creepage 0, no spin moment.
   bool spin = true;
   /// Build the contact tables with the wheelset roll in the rolling radii (ContactSearchOptions).

@@ -101,7 +101,7 @@ void wheelset_contact(const WheelsetContactSetup& setup, const WheelsetState& st
       PointResult& r = out.wheels[w].points[p];
       r = PointResult{};
       if (!s.present) continue;
-      const double delta = setup.gravitational_stiffness ? s.contact_angle : 0.0;
+      const double delta = setup.contact_angle_in_forces ? s.contact_angle : 0.0;
       const double sd = std::sin(delta), cd = std::cos(delta);
       n[w][p] = Eigen::Vector3d(0.0, toward * sd, cd);
       e2[w][p] = Eigen::Vector3d(0.0, cd, -toward * sd);

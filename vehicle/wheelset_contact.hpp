@@ -79,7 +79,7 @@ struct WheelsetResult {
 struct WheelsetContactSetup {
   double mass = 0.0;                  ///< [kg]
   Eigen::Vector3d inertia{0, 0, 0};   ///< Ixx, Iyy, Izz [kg·m²]
-  bool gravitational_stiffness = true;
+  bool contact_angle_in_forces = true;
   bool spin = true;
   bool fixed = false;                 ///< y, ψ held: ÿ = ψ̈ = 0, no creep forces
 };

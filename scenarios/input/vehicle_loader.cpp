@@ -364,7 +364,16 @@ void read_wheel_rail(Reader r, v::WheelRailParams& p) {
 }
 
 void read_options(Reader r, v::ModelOptions& o) {
-  r.optional("gravitational_stiffness", o.gravitational_stiffness);
+  // `gravitational_stiffness` named one effect of the switch; it is read for one release.
+  if (r.has("gravitational_stiffness")) {
+    if (r.has("contact_angle_in_forces"))
+      r.error("gravitational_stiffness", "give contact_angle_in_forces only (gravitational_stiffness is its former name)");
+    r.warn("gravitational_stiffness", "now `contact_angle_in_forces`: the contact angle in every contact force and "
+                                      "creepage, not only the gravitational stiffness; the former name is read for "
+                                      "one release");
+    r.optional("gravitational_stiffness", o.contact_angle_in_forces);
+  }
+  r.optional("contact_angle_in_forces", o.contact_angle_in_forces);
   r.optional("spin", o.spin);
   r.optional("roll_in_rolling_radius", o.roll_in_rolling_radius);
   r.choice("wheelsets", o.fixed_wheelsets, std::array{Choice<bool>{"free", false}, Choice<bool>{"fixed", true}});

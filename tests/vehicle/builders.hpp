@@ -37,7 +37,7 @@ inline WheelRailParams s1002_wheel_rail() {
 /// Reduced options of docs/theory/vehicle.md#the-linear-wheelset: no gravitational stiffness, no spin, no roll in the radii.
 inline ModelOptions reduced_options() {
   ModelOptions o;
-  o.gravitational_stiffness = false;
+  o.contact_angle_in_forces = false;
   o.spin = false;
   o.roll_in_rolling_radius = false;
   return o;

@@ -106,6 +106,22 @@ TEST(VehicleLoaderErrors, KalkerScaleMustBePositive) {
   EXPECT_TRUE(errors(text(l)).empty());
 }
 
+// `gravitational_stiffness` is the former name of `contact_angle_in_forces`: read, with a warning.
+TEST(VehicleLoaderErrors, FormerOptionNameGravitationalStiffnessIsReadWithAWarning) {
+  std::vector<std::string> l = kBase;
+  l.push_back("options: {gravitational_stiffness: false}");  // line 14
+  input::Reader r = input::Reader::parse(text(l), "former.yaml");
+  vehicle::VehicleParams p;
+  input::read_vehicle(r, p);
+  r.finish();
+  EXPECT_FALSE(p.options.contact_angle_in_forces);
+  ASSERT_EQ(r.warnings().size(), 1u);
+  EXPECT_NE(r.warnings().front().text().find("former.yaml:14:"), std::string::npos);
+  EXPECT_NE(r.warnings().front().text().find("now `contact_angle_in_forces`"), std::string::npos);
+  l.back() = "options: {gravitational_stiffness: false, contact_angle_in_forces: false}";
+  expect_error_at(errors(text(l)), 14, "give contact_angle_in_forces only");
+}
+
 TEST(VehicleLoaderErrors, UnknownDamperType) {
   std::vector<std::string> l = kBase;
   l.push_back("    - {name: yd, type: line_damper, from: lower, to: upper, damper: {type: magic}}");  // line 14

@@ -89,7 +89,7 @@ wheel_rail:                        # S1002 on 60E1, 1:40, gauge 1435 mm, back-to
   creep_law: {type: shen_hedrick_elkins, friction: 0.3}
 
 options:
-  gravitational_stiffness: true
+  contact_angle_in_forces: true
   spin: true
   roll_in_rolling_radius: true
   wheelsets: free
