@@ -71,6 +71,11 @@ int report_bad_input(const RunContext& context, const std::string& what) {
   return kBadInput;
 }
 
+int report_not_run(const RunContext& context, const std::string& what) {
+  std::cerr << "error: " << context.file.string() << ": " << what << "\nraildyn: nothing was run\n";
+  return kBadInput;
+}
+
 int finish_run(const RunContext& context, const std::optional<FailureReport>& failure, const RunReport& report) {
   try {
     io::ResultFile file(context.output);

@@ -52,6 +52,9 @@ void print_failure(const FailureReport& failure);
 
 /// "error: <file>: <what>" and "raildyn: invalid input, nothing was run" on stderr; returns kBadInput.
 int report_bad_input(const RunContext& context, const std::string& what);
+/// "error: <file>: <what>" and "raildyn: nothing was run" on stderr, for a run that could not
+/// start (the static equilibrium at t = 0); returns kBadInput.
+int report_not_run(const RunContext& context, const std::string& what);
 
 /// How a finished run is reported: what goes into the result file (beyond the
 /// root attributes), the JSON summary and the human summary.

@@ -59,11 +59,9 @@ int Kind::run(const run::RunContext& context, const Scenario& scenario) {
   try {
     result = run_curving(scenario, tables);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << context.file.string() << ": " << e.what() << "\nraildyn: invalid input, nothing was run\n";
-    return run::kBadInput;
+    return run::report_bad_input(context, e.what());
   } catch (const std::exception& e) {  // a steady state or the equilibrium at t = 0
-    std::cerr << "error: " << context.file.string() << ": " << e.what() << "\nraildyn: nothing was run\n";
-    return run::kBadInput;
+    return run::report_not_run(context, e.what());
   }
   std::optional<run::FailureReport> failure;
   if (result.run.failure)

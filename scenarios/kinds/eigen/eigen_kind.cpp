@@ -21,9 +21,7 @@ int Kind::run(const run::RunContext& context, const Scenario& scenario) {
     try {
       const vehicle::VehicleModel model(small_signal_params(v.params), {}, tables);
     } catch (const std::invalid_argument& e) {
-      std::cerr << "error: " << context.file.string() << ": vehicle " << v.name << ": " << e.what()
-                << "\nraildyn: invalid input, nothing was run\n";
-      return run::kBadInput;
+      return run::report_bad_input(context, "vehicle " + v.name + ": " + e.what());
     }
   }
   std::size_t index = 0;

@@ -56,12 +56,10 @@ int Kind::run(const run::RunContext& context, const Scenario& scenario) {
     run::end_progress();
   } catch (const std::invalid_argument& e) {
     run::end_progress();
-    std::cerr << "error: " << context.file.string() << ": " << e.what() << "\nraildyn: invalid input, nothing was run\n";
-    return run::kBadInput;
+    return run::report_bad_input(context, e.what());
   } catch (const std::exception& e) {  // a static equilibrium at t = 0
     run::end_progress();
-    std::cerr << "error: " << context.file.string() << ": " << e.what() << "\nraildyn: nothing was run\n";
-    return run::kBadInput;
+    return run::report_not_run(context, e.what());
   }
   std::optional<run::FailureReport> failure;
   if (!result.cases.empty() && result.cases.back().failure) {

@@ -24,8 +24,7 @@ bool vehicle_is_valid(const run::RunContext& context, const vehicle::VehiclePara
   try {
     const vehicle::VehicleModel model(params, {}, tables);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << context.file.string() << ": vehicle " << name << ": " << e.what()
-              << "\nraildyn: invalid input, nothing was run\n";
+    (void)run::report_bad_input(context, "vehicle " + name + ": " + e.what());
     return false;
   }
   return true;

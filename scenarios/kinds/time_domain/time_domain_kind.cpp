@@ -36,11 +36,9 @@ int Kind::run(const run::RunContext& context, const Scenario& scenario) {
   try {
     result = run_time_domain(scenario, tables);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << context.file.string() << ": " << e.what() << "\nraildyn: invalid input, nothing was run\n";
-    return run::kBadInput;
+    return run::report_bad_input(context, e.what());
   } catch (const std::exception& e) {  // the static equilibrium at t = 0
-    std::cerr << "error: " << context.file.string() << ": " << e.what() << "\nraildyn: nothing was run\n";
-    return run::kBadInput;
+    return run::report_not_run(context, e.what());
   }
   // EN 14363:2016 running stability over the whole run (en14363_evaluation.hpp).
   std::string not_evaluated;
